@@ -1,0 +1,1 @@
+weft_module(integrate DEPS weft::model TBB::tbb)

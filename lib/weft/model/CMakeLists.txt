@@ -1,0 +1,1 @@
+weft_module(model DEPS weft::core weft::scene TBB::tbb)

@@ -1,0 +1,1 @@
+weft_module(obstacle DEPS weft::core weft::scene)

@@ -1,0 +1,1 @@
+weft_module(response DEPS weft::model weft::obstacle)

@@ -1,0 +1,113 @@
+#pragma once
+// Plain scene data, as loaded and resolved from a JSON scene file (scenes/README.md documents every key).
+// Everything here is SI and in world coordinates; the loader has applied transforms and presets.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "weft/core/transform.hpp"
+#include "weft/core/types.hpp"
+
+namespace weft::scene {
+
+/// Frame range: frame f is at time (f - start) / fps seconds; frame `start` is the initial state.
+struct Frames {
+  int start = 1;
+  int end = 48;
+  double fps = 24.0;  ///< frames per second, > 0
+  double time_of(int frame) const { return (frame - start) / fps; }
+};
+
+/// One keyframe of a rigid motion: an offset from the initial placement at `time` seconds.
+/// `translate` is added (m); `rotate` (Euler degrees, x then y then z) turns about the object's pivot.
+struct MotionKey {
+  double time = 0.0;
+  Vec3 translate = Vec3::Zero();
+  Vec3 rotate = Vec3::Zero();
+};
+
+/// Keyframed rigid motion, keys sorted by time; linear translation, slerp rotation; holds outside the keys.
+struct Motion {
+  std::vector<MotionKey> keys;  ///< empty: static
+  bool is_static() const { return keys.empty(); }
+};
+
+struct Solver {
+  double dt_max = 1.0 / 240.0;      ///< s, upper bound of the adaptive step
+  double dt_min = 1e-7;             ///< s, below this the run fails (exit 1)
+  double strain_limit = 0.1;        ///< max relative edge stretch or compression per step (Bridson 2002)
+  bool self_collision = false;      ///< cloth-cloth contact (not implemented in this version: error if true)
+  double cfl = 0.9;                 ///< safety factor on the elastic stability estimate, in (0, 1]
+  double max_step_displacement = 0; ///< m per step; 0 means half the shortest rest edge of the scene
+  double cg_tolerance = 1e-6;       ///< relative residual of the implicit damping solve
+  int cg_max_iterations = 200;
+  int strain_iterations = 100;      ///< Gauss-Seidel sweeps of strain limiting per step
+};
+
+/// Cloth material, SI. Presets fill these from ../shared/materials/measured-fabrics.csv.
+struct Material {
+  std::string preset;               ///< name of the preset used, empty if none
+  double density = 0.0;             ///< kg/m^2 (areal)
+  double stretch_stiffness = 0.0;   ///< N/m, membrane stiffness E * thickness along warp and weft
+  double shear_stiffness = 0.0;     ///< N/m, in-plane shear stiffness
+  double bending_stiffness = 0.0;   ///< N*m, bending rigidity B
+  double damping = 0.0;             ///< s, Kelvin-Voigt time constant (viscous stress = damping * stiffness * strain rate)
+  double friction = 0.0;            ///< Coulomb coefficient for contact with this cloth
+  double thickness = 0.0;           ///< m, contact offset from obstacles
+};
+
+/// A set of cloth vertices held in place, optionally moved by keyframes.
+struct Pin {
+  std::string pointer;       ///< JSON pointer of this pin, for messages (e.g. /cloths/0/pins/1)
+  std::vector<int> vertices; ///< sorted, unique, non-empty
+  Motion motion;             ///< offsets about the rest centroid of `vertices`
+};
+
+/// A cloth: resolved triangle mesh in world space at frame start.
+struct Cloth {
+  std::string name;
+  std::string pointer;       ///< e.g. /cloths/0
+  std::string source;        ///< "grid 64x64" or the mesh file path, for the plan and messages
+  Vec3s positions;           ///< #V x 3, metres, world space, rest and initial state
+  Tris triangles;            ///< #F x 3, counter-clockwise seen from the side the normal points to
+  Vec3 warp_direction = Vec3::UnitX(); ///< world direction of the material's warp axis (local +x)
+  Material material;
+  std::vector<Pin> pins;
+};
+
+struct Shape {
+  enum class Kind { kPlane, kSphere, kBox };
+  Kind kind = Kind::kPlane;
+  double radius = 0.0;             ///< m, sphere
+  Vec3 size = Vec3::Zero();        ///< m, box edge lengths (full size, centred at the origin)
+};
+
+/// A rigid obstacle: `shape` in local coordinates, placed by `placement` (scale applied to the shape
+/// dimensions), then moved by `motion` about the placement's translation.
+struct Obstacle {
+  std::string name;
+  std::string pointer;
+  Shape shape;
+  Pose placement;
+  Motion motion;
+  std::optional<double> friction;  ///< Coulomb coefficient; unset: the touching cloth's material friction
+  std::optional<double> tau;       ///< m, forecasting band; unset: twice the touching cloth's thickness
+};
+
+struct Output {
+  std::string dir;           ///< relative to the current directory
+  bool hdf5 = true;          ///< <dir>/cache.h5
+  bool obj = false;          ///< <dir>/obj/<cloth>.<frame>.obj
+};
+
+struct Scene {
+  std::string path;          ///< the scene file as given
+  Frames frames;
+  Vec3 gravity = Vec3(0.0, -9.81, 0.0);  ///< m/s^2
+  Solver solver;
+  std::vector<Cloth> cloths;
+  std::vector<Obstacle> obstacles;
+  Output output;
+};
+
+}  // namespace weft::scene
