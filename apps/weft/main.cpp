@@ -1,2 +1,42 @@
 // weft command line: parses arguments, calls into lib/, maps errors to exit codes.
-int main() { return 0; }
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "weft/core/error.hpp"
+
+int main(int argc, char** argv) {
+  using weft::ExitCode;
+  CLI::App app{"weft: batch cloth simulation for offline shots (Bridson et al. 2002, 2003)"};
+  app.require_subcommand(0, 1);
+  bool show_version = false;
+  app.add_flag("--version", show_version, "print the version and exit");
+
+  weft::app::RunArgs run;
+  CLI::App* run_cmd = app.add_subcommand("run", "simulate a scene and write its caches");
+  run_cmd->add_option("scene", run.scene, "scene JSON file")->required();
+  run_cmd->add_option("-o,--output", run.output_dir, "output directory (overrides output.dir)");
+  run_cmd->add_option("--frames", run.frames, "frames A:B to simulate up to and write");
+  run_cmd->add_option("--threads", run.threads, "worker threads (default: all cores)")->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--quiet", run.is_quiet, "print errors only");
+
+  std::string check_scene;
+  CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print its plan");
+  check_cmd->add_option("scene", check_scene, "scene JSON file")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11's own codes start at 100; weft documents 2 for usage errors (0 for --help).
+    app.exit(e);
+    return e.get_exit_code() == 0 ? 0 : int(ExitCode::kBadInput);
+  }
+  if (show_version) {
+    std::cout << "weft " << WEFT_VERSION << "\n";
+    return 0;
+  }
+  if (*run_cmd) return weft::app::run_command(run);
+  if (*check_cmd) return weft::app::check_command(check_scene);
+  std::cerr << app.help();
+  return int(ExitCode::kBadInput);
+}

@@ -1,0 +1,51 @@
+#pragma once
+// Writes the HDF5 cache (layout in hdf5_layout.hpp) frame by frame, flushing after each frame so that a killed
+// run leaves every completed frame readable.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "weft/cache/hdf5_layout.hpp"
+#include "weft/core/types.hpp"
+
+namespace weft::cache {
+
+/// What the cache stores once per cloth: its name (an HDF5 group name), vertex count and triangles.
+struct ClothTopology {
+  std::string name;
+  int vertex_count = 0;
+  Tris triangles;
+};
+
+/// Appends frames to `<dir>/cache.h5`. Not copyable; movable.
+class Hdf5Writer {
+ public:
+  /// Creates (truncates) the file at `path` and writes each cloth's triangles. Throws IoError naming the path.
+  Hdf5Writer(const std::string& path, const std::vector<ClothTopology>& cloths, double fps);
+  /// Closes the file; never throws (call close() to see errors).
+  ~Hdf5Writer();
+  Hdf5Writer(Hdf5Writer&&) noexcept;
+  Hdf5Writer& operator=(Hdf5Writer&&) noexcept;
+  Hdf5Writer(const Hdf5Writer&) = delete;
+  Hdf5Writer& operator=(const Hdf5Writer&) = delete;
+
+  /// Appends one frame: frame number, time (s) and, per cloth in constructor order, positions (#V x 3, m); flushes.
+  void write_frame(int frame, double time, const std::vector<const Vec3s*>& positions);
+  /// Appends per-frame statistics as named scalar columns (same order every call), one row per frame: call it
+  /// before each write_frame, which commits the row; the first call, before the first frame, names the columns.
+  void write_stats(const std::vector<std::pair<std::string, double>>& columns);
+  /// Closes the file, throwing IoError if HDF5 reports an error; later calls do nothing.
+  void close();
+
+  /// the file's path, as given
+  const std::string& path() const;
+  /// number of frames written
+  int frame_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace weft::cache

@@ -1,0 +1,68 @@
+#include "weft/integrate/damped_solve.hpp"
+
+#include <cmath>
+
+namespace weft::integrate {
+namespace {
+
+double dot(const Vec3s& a, const Vec3s& b) {
+  double sum = 0.0;  // serial on purpose: a fixed summation order keeps results thread-count independent
+  for (size_t i = 0; i < a.size(); ++i) sum += a[i].dot(b[i]);
+  return sum;
+}
+
+}  // namespace
+
+SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces& forces, double h,
+                             const Vec3s& v_in, const Vec3s& f_elastic, const Vec3& gravity,
+                             const Vec3s& pinned_velocity, double tolerance, int max_iterations, Vec3s& v_out) {
+  const int n = s.vertex_count;
+  SolveReport report;
+  Vec3s b(n), r(n), z(n), p(n), q(n), damp;
+  // Start from the explicit update: exact when damping is zero.
+  v_out.resize(n);
+  for (int i = 0; i < n; ++i) {
+    b[i] = s.mass[i] * v_in[i] + h * (f_elastic[i] + s.mass[i] * gravity);
+    v_out[i] = s.is_pinned[i] ? pinned_velocity[i] : Vec3(b[i] / s.mass[i]);
+  }
+  auto apply = [&](const Vec3s& x, Vec3s& out) {  // out = (M + h D) x on free rows, 0 on pinned rows
+    forces.damping(x, damp);
+    for (int i = 0; i < n; ++i) out[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(s.mass[i] * x[i] - h * damp[i]);
+  };
+  apply(v_out, q);
+  double b_norm = 0.0;
+  for (int i = 0; i < n; ++i) {
+    r[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(b[i] - q[i]);
+    if (!s.is_pinned[i]) b_norm += b[i].squaredNorm() / s.mass[i];
+  }
+  b_norm = std::sqrt(b_norm);
+  auto precondition = [&](const Vec3s& in, Vec3s& out) {  // Jacobi on the mass, the dominant diagonal
+    for (int i = 0; i < n; ++i) out[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(in[i] / s.mass[i]);
+  };
+  precondition(r, z);
+  p = z;
+  double rz = dot(r, z);
+  const double target = tolerance * b_norm;
+  report.relative_residual = b_norm > 0.0 ? std::sqrt(std::max(rz, 0.0)) / b_norm : 0.0;
+  while (std::sqrt(std::max(rz, 0.0)) > target && report.iterations < max_iterations) {
+    apply(p, q);
+    const double pq = dot(p, q);
+    if (!(pq > 0.0)) break;  // a non-positive curvature: D lost definiteness (degenerate elements)
+    const double alpha = rz / pq;
+    for (int i = 0; i < n; ++i) {
+      v_out[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+    }
+    precondition(r, z);
+    const double rz_next = dot(r, z);
+    const double beta = rz_next / rz;
+    rz = rz_next;
+    for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+    ++report.iterations;
+  }
+  report.relative_residual = b_norm > 0.0 ? std::sqrt(std::max(rz, 0.0)) / b_norm : 0.0;
+  report.is_converged = std::sqrt(std::max(rz, 0.0)) <= target || b_norm == 0.0;
+  return report;
+}
+
+}  // namespace weft::integrate

@@ -1,0 +1,22 @@
+#pragma once
+// Strain limiting (Bridson, Fedkiw, Anderson 2002, Sec. 6.2 as used by Bridson et al. 2003): velocity
+// corrections along edges so that no edge ends the step stretched or compressed beyond the limit.
+#include "weft/model/cloth_system.hpp"
+
+namespace weft::integrate {
+
+struct StrainReport {
+  int sweeps = 0;
+  int corrected_edges = 0;  ///< corrections made (an edge corrected in two sweeps counts twice)
+};
+
+/// Modifies velocities v (m/s) so that every edge of x + dt v has |L / L0 - 1| <= limit, by mass-weighted
+/// Gauss-Seidel sweeps in edge order (momentum-conserving; pinned vertices do not move). Stops after
+/// `max_sweeps`; the report says what is left.
+StrainReport limit_strain(const model::ClothSystem& system, const Vec3s& x, double dt, double limit,
+                          int max_sweeps, Vec3s& v);
+
+/// Largest |L / L0 - 1| over the edges at positions x.
+double max_edge_strain(const model::ClothSystem& system, const Vec3s& x);
+
+}  // namespace weft::integrate

@@ -1,0 +1,67 @@
+#pragma once
+// All cloths of a scene as one system of vertices: topology, rest state, lumped masses and per-element
+// material constants. Stages index vertices globally; `cloth_offset` maps back to each cloth.
+#include <string>
+#include <vector>
+
+#include "weft/core/types.hpp"
+#include "weft/scene/scene.hpp"
+
+namespace weft::model {
+
+/// A triangle's rest state and membrane constants (Green strain, St Venant-Kirchhoff-style orthotropic).
+struct TriangleRest {
+  Mat2 dm_inv;          ///< inverse of the rest edge matrix in the material (warp, weft) frame, 1/m
+  double area = 0.0;    ///< m^2
+  double k_stretch = 0; ///< N/m
+  double k_shear = 0;   ///< N/m
+  double damping = 0;   ///< s, Kelvin-Voigt time constant
+};
+
+/// A hinge of two triangles (x1, x3, x4) and (x2, x4, x3) around the shared edge x3-x4 (Bridson 2003).
+struct Hinge {
+  std::array<int, 4> v{};    ///< x1, x2 (the wing tips), x3, x4 (the edge)
+  double stiffness = 0.0;    ///< N*m, c in F_i = -c (sin(theta/2) - sin(theta0/2)) u_i
+  double damping = 0.0;      ///< N*m*s, d in F_i = -d (dtheta/dt) u_i
+  double sin_half_rest = 0;  ///< sin(theta0 / 2)
+};
+
+struct Edge {
+  int a = 0, b = 0;
+  double rest_length = 0.0;  ///< m
+};
+
+/// Compressed vertex -> (element, corner) incidence, so per-vertex sums run in a fixed order.
+struct Incidence {
+  std::vector<int> start;  ///< #V + 1
+  std::vector<int> slot;   ///< element * corners + corner
+};
+
+struct ClothRange {
+  std::string name;
+  int first_vertex = 0, vertex_count = 0;
+  int first_triangle = 0, triangle_count = 0;
+};
+
+struct ClothSystem {
+  int vertex_count = 0;
+  Vec3s rest;                         ///< #V x 3, m, rest = initial positions
+  std::vector<double> mass;           ///< #V, kg, lumped (density * area / 3 per triangle)
+  std::vector<double> thickness;      ///< #V, m, contact offset of the vertex's cloth
+  std::vector<double> friction;       ///< #V, Coulomb coefficient of the vertex's cloth
+  Tris triangles;                     ///< global vertex indices
+  std::vector<TriangleRest> tri_rest;
+  std::vector<Hinge> hinges;
+  std::vector<Edge> edges;
+  std::vector<ClothRange> cloths;
+  Incidence tri_incidence;            ///< corners of triangles
+  Incidence hinge_incidence;          ///< corners of hinges
+  std::vector<char> is_pinned;        ///< #V
+  double shortest_edge = 0.0;         ///< m
+};
+
+/// Builds the system from resolved scene cloths. Throws InputError for meshes weft cannot simulate
+/// (non-manifold edges, inconsistent winding), naming the cloth.
+ClothSystem build_cloth_system(const std::vector<scene::Cloth>& cloths);
+
+}  // namespace weft::model

@@ -1,0 +1,34 @@
+#pragma once
+// Internal forces of the whole cloth system: elastic (membrane + bending) and the damping operator,
+// evaluated per element in parallel and summed per vertex in a fixed order, so results do not depend on
+// the number of threads.
+#include <array>
+#include <vector>
+
+#include "weft/model/bending.hpp"
+#include "weft/model/cloth_system.hpp"
+
+namespace weft::model {
+
+class InternalForces {
+ public:
+  explicit InternalForces(const ClothSystem& system);
+
+  /// Elastic forces f (#V x 3, N) at positions x (m); also linearises the damping operator at x.
+  void elastic(const Vec3s& x, Vec3s& f);
+  /// Damping forces f = -D(x) v (N) for velocities v (m/s), D linearised at the last elastic() positions.
+  void damping(const Vec3s& v, Vec3s& f);
+  /// Total elastic energy at x, J (membrane + bending), for tests and diagnostics.
+  double energy(const Vec3s& x) const;
+
+ private:
+  void gather(Vec3s& f) const;
+
+  const ClothSystem& system_;
+  std::vector<Mat32> deformation_;            // per triangle, at the linearisation positions
+  std::vector<HingeModes> modes_;             // per hinge, at the linearisation positions
+  Vec3s tri_force_;    // 3 per triangle, indexed by incidence slot
+  Vec3s hinge_force_;  // 4 per hinge, indexed by incidence slot
+};
+
+}  // namespace weft::model

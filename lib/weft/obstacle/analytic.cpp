@@ -1,0 +1,85 @@
+#include "weft/obstacle/analytic.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "weft/core/check.hpp"
+
+namespace weft::obstacle {
+
+LocalDistance plane_distance(const Vec3& x) { return {x.y(), Vec3::UnitY()}; }
+
+LocalDistance sphere_distance(const Vec3& x, double radius) {
+  const double r = x.norm();  // underflows only below 1e-154 m, where the fixed centre normal applies
+  if (!(r > 0.0)) return {-radius, Vec3::UnitY()};  // the centre: every direction is nearest; pick +y
+  return {r - radius, x / r};
+}
+
+LocalDistance box_distance(const Vec3& x, const Vec3& size) {
+  // Exact box distance (Quilez, "distance functions", sdBox): q = |x| - h, phi = |max(q, 0)| + min(max_i q_i, 0).
+  const Vec3 h = 0.5 * size;
+  const Vec3 q = x.cwiseAbs() - h;
+  const Vec3 outside = q.cwiseMax(0.0);
+  const double d_out = outside.norm();
+  // Sign of each coordinate, + for +-0, so that medial points get a fixed face.
+  const Vec3 sign(x.x() < 0.0 ? -1.0 : 1.0, x.y() < 0.0 ? -1.0 : 1.0, x.z() < 0.0 ? -1.0 : 1.0);
+  if (d_out > 0.0) {
+    // Outside: the nearest point is the clamp of x to the box; grad phi = (x - clamp(x)) / phi.
+    return {d_out, sign.cwiseProduct(outside) / d_out};
+  }
+  // Inside or on the surface: the nearest face is the axis with the largest q (first such axis on ties).
+  int axis = 0;
+  for (int i = 1; i < 3; ++i)
+    if (q[i] > q[axis]) axis = i;
+  Vec3 normal = Vec3::Zero();
+  normal[axis] = sign[axis];
+  return {q[axis], normal};
+}
+
+LocalDistance shape_distance(const scene::Shape& shape, const Vec3& x) {
+  switch (shape.kind) {
+    case scene::Shape::Kind::kPlane:
+      return plane_distance(x);
+    case scene::Shape::Kind::kSphere:
+      return sphere_distance(x, shape.radius);
+    case scene::Shape::Kind::kBox:
+      return box_distance(x, shape.size);
+  }
+  WEFT_CHECK(!"unknown scene::Shape::Kind");
+  return {};
+}
+
+AnalyticObstacle::AnalyticObstacle(std::string name, const scene::Shape& shape, RigidMotion motion)
+    : name_(std::move(name)), shape_(shape), motion_(std::move(motion)) {
+  // The loader rejects non-positive dimensions; a kind outside the enum is a bug too.
+  switch (shape_.kind) {
+    case scene::Shape::Kind::kPlane:
+      break;
+    case scene::Shape::Kind::kSphere:
+      WEFT_CHECK_LT(0.0, shape_.radius);
+      break;
+    case scene::Shape::Kind::kBox:
+      WEFT_CHECK_LT(0.0, shape_.size.x());
+      WEFT_CHECK_LT(0.0, shape_.size.y());
+      WEFT_CHECK_LT(0.0, shape_.size.z());
+      break;
+    default:
+      WEFT_CHECK(!"unknown scene::Shape::Kind");
+  }
+}
+
+Sample AnalyticObstacle::sample(const Vec3& x, double t) const {
+  const Pose pose = motion_.pose(t);
+  // A rigid map preserves distances: phi_world(x) = phi_local(pose^-1 x), grad rotates with the pose.
+  const LocalDistance local = shape_distance(shape_, pose.apply_inverse(x));
+  Sample s;
+  s.phi = local.phi;
+  s.normal = pose.rotation * local.normal;
+  // The obstacle's material point nearest x: x itself inside, its nearest surface point outside.
+  const Vec3 nearest = x - std::max(local.phi, 0.0) * s.normal;
+  s.velocity = motion_.velocity(nearest, t);
+  return s;
+}
+
+}  // namespace weft::obstacle

@@ -1,0 +1,49 @@
+#pragma once
+// Cloth-obstacle contact: interface forecasting with a tolerance band (Bridson, Marino, Fedkiw 2003,
+// Sec. 6) and Coulomb friction on the velocity relative to the obstacle (seed equation 3.12).
+#include <vector>
+
+#include "weft/model/cloth_system.hpp"
+#include "weft/obstacle/obstacle.hpp"
+
+namespace weft::response {
+
+/// Per-obstacle contact constants; unset values come from the touching cloth.
+struct ContactSettings {
+  double friction = -1.0;  ///< Coulomb coefficient; < 0: the cloth's material friction
+  double tau = -1.0;       ///< m, forecasting band; < 0: twice the cloth's thickness
+};
+
+struct ContactReport {
+  int contacts = 0;             ///< vertex-obstacle pairs whose velocity was changed
+  int unresolved = 0;           ///< free vertices still predicted inside an obstacle afterwards
+};
+
+/// The monotone forecasting map (Bridson et al. 2003): phi in (-inf, tau] goes to [offset, tau],
+/// m(phi) = offset + (tau - offset) exp((phi - tau) / (tau - offset)); m(tau) = tau with slope 1, so
+/// points at different depths keep their order (folds survive) and all end at least `offset` outside.
+double forecast_distance(double phi, double offset, double tau);
+
+/// What one step's contact passes share.
+struct ContactMemory {
+  /// Target distances per vertex and obstacle (#V x #obstacles, m; NaN: no contact), fixed when a contact is
+  /// first found in the step, so repeated passes (alternating with strain limiting) restore the target
+  /// instead of pushing the cloth out further each time.
+  std::vector<double> target;
+  /// Per vertex, the part of the velocity change that only moves the point to its target (m/s). The step
+  /// uses it for the position update and then removes it from the velocity, so a point resting in the band
+  /// does not bounce out of it (a bounce would skip friction in the next step and let cloth creep).
+  Vec3s push;
+  /// Clears the memory for a step of `vertices` vertices and `obstacles` obstacles.
+  void reset(int vertices, size_t obstacles);
+};
+
+/// Changes velocities v (m/s) of the free vertices so that x + dt v ends outside every obstacle at time t1
+/// by the cloth thickness. Friction acts on the inelastic part of the normal velocity change, the part that
+/// ends the approach. `memory` (reset at the start of a step) is shared by the step's passes. Vertices are
+/// independent, so this runs in parallel.
+ContactReport respond_to_obstacles(const model::ClothSystem& system, const obstacle::Obstacles& obstacles,
+                                   const std::vector<ContactSettings>& settings, const Vec3s& x, double t1,
+                                   double dt, ContactMemory& memory, Vec3s& v);
+
+}  // namespace weft::response

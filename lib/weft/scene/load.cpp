@@ -1,0 +1,147 @@
+#include "weft/scene/load.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "weft/core/error.hpp"
+#include "weft/scene/document.hpp"
+#include "weft/scene/json_reader.hpp"
+#include "weft/scene/read_cloth.hpp"
+#include "weft/scene/read_name.hpp"
+#include "weft/scene/read_obstacle.hpp"
+
+namespace weft::scene {
+
+namespace {
+
+using detail::Document;
+using detail::ObjectReader;
+using detail::Range;
+
+constexpr int kFormatVersion = 1;
+
+Frames read_frames(ObjectReader& root) {
+  ObjectReader r = root.object("frames", {"start", "end", "fps"});
+  Frames frames;
+  frames.start = r.integer_or("start", 1);
+  frames.end = r.integer("end", Range::greater(frames.start));
+  frames.fps = r.number_or("fps", 24.0, Range::greater(0.0));
+  r.finish();
+  return frames;
+}
+
+Solver read_solver(ObjectReader& root) {
+  Solver solver;
+  const nlohmann::json* value = root.find("solver");
+  if (value == nullptr) return solver;
+  ObjectReader r(root.document(), *value, root.pointer_of("solver"),
+                 {"dt_max", "dt_min", "strain_limit", "self_collision", "cfl", "max_step_displacement", "cg_tolerance",
+                  "cg_max_iterations", "strain_iterations"});
+  solver.dt_max = r.number_or("dt_max", solver.dt_max, Range::greater(0.0));
+  const bool has_dt_min = r.has("dt_min");
+  solver.dt_min = r.number_or("dt_min", solver.dt_min, Range::left_open(0.0, solver.dt_max));
+  if (!has_dt_min && solver.dt_min > solver.dt_max) {
+    // Only dt_max was given, and it is below the default dt_min: name the key the user wrote.
+    root.document().fail_expected(r.pointer_of("dt_max"), *r.find("dt_max"),
+                                  Range::at_least(solver.dt_min).describe("number") + " (the default dt_min)");
+  }
+  solver.strain_limit = r.number_or("strain_limit", solver.strain_limit, Range::left_open(0.0, 1.0));
+  solver.self_collision = r.boolean_or("self_collision", solver.self_collision);
+  if (solver.self_collision) {
+    root.document().fail(r.pointer_of("self_collision"), "self-collision is not available in this version of weft");
+  }
+  solver.cfl = r.number_or("cfl", solver.cfl, Range::left_open(0.0, 1.0));
+  solver.max_step_displacement =
+      r.number_or("max_step_displacement", solver.max_step_displacement, Range::at_least(0.0));
+  solver.cg_tolerance = r.number_or("cg_tolerance", solver.cg_tolerance, Range::open(0.0, 1.0));
+  solver.cg_max_iterations = r.integer_or("cg_max_iterations", solver.cg_max_iterations, Range::at_least(1));
+  solver.strain_iterations = r.integer_or("strain_iterations", solver.strain_iterations, Range::at_least(1));
+  r.finish();
+  return solver;
+}
+
+Output read_output(ObjectReader& root, const std::string& scene_path) {
+  Output output;
+  std::string stem = std::filesystem::path(scene_path).stem().string();
+  if (stem.empty()) stem = "scene";
+  output.dir = "out/" + stem;
+  const nlohmann::json* value = root.find("output");
+  if (value == nullptr) return output;
+  ObjectReader r(root.document(), *value, root.pointer_of("output"), {"dir", "hdf5", "obj"});
+  output.dir = r.string_or("dir", output.dir);
+  output.hdf5 = r.boolean_or("hdf5", output.hdf5);
+  output.obj = r.boolean_or("obj", output.obj);
+  r.finish();
+  return output;
+}
+
+std::vector<Cloth> read_cloths(ObjectReader& root) {
+  const Document& doc = root.document();
+  const std::string pointer = root.pointer_of("cloths");
+  const nlohmann::json& list = detail::read_array(doc, root.require("cloths"), pointer, "cloths");
+  if (list.empty()) doc.fail_expected(pointer, list, "a non-empty array of cloths");
+  std::vector<Cloth> cloths;
+  std::vector<detail::NamedObject> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    cloths.push_back(detail::read_cloth(doc, list[i], detail::append_pointer(pointer, std::to_string(i))));
+    names.push_back({cloths.back().name, cloths.back().pointer});
+  }
+  detail::check_unique_names(doc, names, "cloth");
+  return cloths;
+}
+
+std::vector<Obstacle> read_obstacles(ObjectReader& root) {
+  const Document& doc = root.document();
+  const nlohmann::json* list = root.find("obstacles");
+  if (list == nullptr) return {};
+  const std::string pointer = root.pointer_of("obstacles");
+  detail::read_array(doc, *list, pointer, "obstacles");
+  std::vector<Obstacle> obstacles;
+  std::vector<detail::NamedObject> names;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    obstacles.push_back(detail::read_obstacle(doc, (*list)[i], detail::append_pointer(pointer, std::to_string(i))));
+    names.push_back({obstacles.back().name, obstacles.back().pointer});
+  }
+  detail::check_unique_names(doc, names, "obstacle");
+  return obstacles;
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": cannot read scene: is a directory");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw IoError(path + ": cannot read scene: " + std::strerror(errno));
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw IoError(path + ": cannot read scene: " + std::strerror(errno));
+  std::string base_dir = std::filesystem::path(path).parent_path().string();
+  if (base_dir.empty()) base_dir = ".";
+  return load_scene_text(text.str(), path, base_dir);
+}
+
+Scene load_scene_text(const std::string& text, const std::string& path, const std::string& base_dir) {
+  const Document doc(text, path, base_dir);
+  ObjectReader root(doc, doc.root(), "", {"version", "frames", "gravity", "solver", "cloths", "obstacles", "output"});
+  Scene scene;
+  scene.path = path;
+  if (const nlohmann::json* version = root.find("version")) {
+    if (!version->is_number_integer() || version->get<long long>() != kFormatVersion) {
+      doc.fail_expected("/version", *version, std::to_string(kFormatVersion) + " (the only scene format version)");
+    }
+  }
+  scene.frames = read_frames(root);
+  scene.gravity = root.vec3_or("gravity", scene.gravity);
+  scene.solver = read_solver(root);
+  scene.cloths = read_cloths(root);
+  scene.obstacles = read_obstacles(root);
+  scene.output = read_output(root, path);
+  root.finish();
+  return scene;
+}
+
+}  // namespace weft::scene

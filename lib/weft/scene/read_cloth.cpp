@@ -1,0 +1,174 @@
+#include "weft/scene/read_cloth.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include "weft/core/error.hpp"
+#include "weft/scene/grid.hpp"
+#include "weft/scene/json_reader.hpp"
+#include "weft/scene/mesh_import.hpp"
+#include "weft/scene/presets.hpp"
+#include "weft/scene/read_name.hpp"
+#include "weft/scene/read_placement.hpp"
+
+namespace weft::scene::detail {
+
+namespace {
+
+TriangleMesh read_grid(ObjectReader& mesh, std::string& source) {
+  const Document& doc = mesh.document();
+  ObjectReader grid = mesh.object("grid", {"size", "resolution"});
+  const std::vector<double> size =
+      read_numbers(doc, grid.require("size"), grid.pointer_of("size"), 2, Range::greater(0.0));
+  const std::vector<int> n =
+      read_integers(doc, grid.require("resolution"), grid.pointer_of("resolution"), 2, Range::at_least(2));
+  grid.finish();
+  const long long count = static_cast<long long>(n[0]) * n[1];
+  if (count > kMaxGridVertices) {
+    doc.fail(grid.pointer_of("resolution"), "expected at most " + std::to_string(kMaxGridVertices) +
+                                                " vertices in all, got " + std::to_string(n[0]) + " x " +
+                                                std::to_string(n[1]) + " = " + std::to_string(count));
+  }
+  source = "grid " + std::to_string(n[0]) + "x" + std::to_string(n[1]);
+  return make_grid(size[0], size[1], n[0], n[1]);
+}
+
+TriangleMesh read_mesh_file(ObjectReader& mesh, std::string& source) {
+  const Document& doc = mesh.document();
+  const std::string pointer = mesh.pointer_of("file");
+  const std::string file = read_string(doc, mesh.require("file"), pointer);
+  const std::filesystem::path written(file);
+  const std::string resolved =
+      written.is_absolute() ? file : (std::filesystem::path(doc.base_dir()) / written).lexically_normal().string();
+  source = file;
+  try {
+    return import_mesh(resolved);
+  } catch (const IoError& e) {
+    throw IoError(doc.message_at_value(pointer, "cannot read mesh '" + file + "' (" + resolved + "): " + e.what()));
+  } catch (const InputError& e) {
+    throw InputError(doc.message_at_value(pointer, "mesh '" + file + "': " + e.what()));
+  }
+}
+
+std::vector<int> read_pin_box(ObjectReader& pin, const Vec3s& positions) {
+  const Document& doc = pin.document();
+  ObjectReader box = pin.object("box", {"min", "max"});
+  const Vec3 lo = read_vec3(doc, box.require("min"), box.pointer_of("min"));
+  const Vec3 hi = read_vec3(doc, box.require("max"), box.pointer_of("max"));
+  box.finish();
+  if ((lo.array() > hi.array()).any()) {
+    doc.fail_expected(box.pointer_of("max"), box.require("max"),
+                      "a corner >= min " + format_vec3(lo) + " in every coordinate");
+  }
+  std::vector<int> vertices;
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    if ((positions[v].array() >= lo.array()).all() && (positions[v].array() <= hi.array()).all()) {
+      vertices.push_back(static_cast<int>(v));
+    }
+  }
+  return vertices;
+}
+
+std::vector<int> read_pin_vertices(ObjectReader& pin, int vertex_count) {
+  const Document& doc = pin.document();
+  const std::string pointer = pin.pointer_of("vertices");
+  const nlohmann::json& list = read_array(doc, pin.require("vertices"), pointer, "vertex indices");
+  std::vector<int> vertices;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    vertices.push_back(
+        read_integer(doc, list[k], append_pointer(pointer, std::to_string(k)), Range::closed(0, vertex_count - 1)));
+  }
+  return vertices;
+}
+
+std::vector<Pin> read_pins(const Document& doc, const nlohmann::json& value, const std::string& pointer,
+                           const Vec3s& positions) {
+  read_array(doc, value, pointer, "pins");
+  std::vector<Pin> pins;
+  std::map<int, std::string> pinned_by;  // vertex -> pointer of its pin
+  for (std::size_t k = 0; k < value.size(); ++k) {
+    Pin pin;
+    pin.pointer = append_pointer(pointer, std::to_string(k));
+    ObjectReader r(doc, value[k], pin.pointer, {"vertices", "box", "motion"});
+    if (r.exactly_one_of({"vertices", "box"}) == "box") {
+      pin.vertices = read_pin_box(r, positions);
+    } else {
+      pin.vertices = read_pin_vertices(r, static_cast<int>(positions.size()));
+    }
+    std::sort(pin.vertices.begin(), pin.vertices.end());
+    pin.vertices.erase(std::unique(pin.vertices.begin(), pin.vertices.end()), pin.vertices.end());
+    if (pin.vertices.empty()) doc.fail(pin.pointer, "pin selects no vertex");
+    // One vertex, one prescribed path: two pins on a vertex would ask for two motions.
+    for (int v : pin.vertices) {
+      const auto inserted = pinned_by.emplace(v, pin.pointer);
+      if (!inserted.second) {
+        doc.fail(pin.pointer, "vertex " + std::to_string(v) + " is already pinned by " + inserted.first->second);
+      }
+    }
+    if (const nlohmann::json* motion = r.find("motion")) {
+      pin.motion = read_motion(doc, *motion, r.pointer_of("motion"));
+    }
+    r.finish();
+    pins.push_back(std::move(pin));
+  }
+  return pins;
+}
+
+}  // namespace
+
+Material read_material(const Document& doc, const nlohmann::json& value, const std::string& pointer) {
+  ObjectReader r(doc, value, pointer,
+                 {"preset", "density", "stretch_stiffness", "shear_stiffness", "bending_stiffness", "damping",
+                  "friction", "thickness"});
+  Material m;
+  m.damping = kDefaultDamping;
+  m.friction = kDefaultFriction;
+  if (const nlohmann::json* preset = r.find("preset")) {
+    const std::string name = read_string(doc, *preset, r.pointer_of("preset"));
+    const std::optional<Material> found = find_preset(name);
+    if (!found) doc.fail_expected(r.pointer_of("preset"), *preset, "one of " + quoted_list(preset_names()));
+    m = *found;
+  }
+  // Measured quantities: required unless a preset gives them; explicit keys override the preset.
+  const bool has_preset = !m.preset.empty();
+  const auto measured = [&](const std::string& key, double& field, const Range& range) {
+    field = has_preset ? r.number_or(key, field, range) : r.number(key, range);
+  };
+  measured("density", m.density, Range::greater(0.0));
+  measured("stretch_stiffness", m.stretch_stiffness, Range::greater(0.0));
+  measured("shear_stiffness", m.shear_stiffness, Range::greater(0.0));
+  measured("bending_stiffness", m.bending_stiffness, Range::at_least(0.0));
+  m.damping = r.number_or("damping", m.damping, Range::at_least(0.0));
+  m.friction = r.number_or("friction", m.friction, Range::at_least(0.0));
+  measured("thickness", m.thickness, Range::greater(0.0));
+  r.finish();
+  return m;
+}
+
+Cloth read_cloth(const Document& doc, const nlohmann::json& value, const std::string& pointer) {
+  ObjectReader r(doc, value, pointer, {"name", "mesh", "transform", "material", "pins"});
+  Cloth cloth;
+  cloth.pointer = pointer;
+  cloth.name = read_name(r);
+
+  ObjectReader mesh = r.object("mesh", {"grid", "file"});
+  TriangleMesh local = mesh.exactly_one_of({"grid", "file"}) == "grid" ? read_grid(mesh, cloth.source)
+                                                                       : read_mesh_file(mesh, cloth.source);
+  mesh.finish();
+
+  const Placement placement = read_transform(doc, r.find("transform"), r.pointer_of("transform"));
+  cloth.positions.reserve(local.positions.size());
+  for (const Vec3& x : local.positions) cloth.positions.push_back(placement.apply(x));
+  cloth.triangles = std::move(local.triangles);
+  cloth.warp_direction = placement.rotation * Vec3::UnitX();
+
+  cloth.material = read_material(doc, r.require("material"), r.pointer_of("material"));
+  if (const nlohmann::json* pins = r.find("pins")) {
+    cloth.pins = read_pins(doc, *pins, r.pointer_of("pins"), cloth.positions);
+  }
+  r.finish();
+  return cloth;
+}
+
+}  // namespace weft::scene::detail

@@ -1,0 +1,13 @@
+#pragma once
+// A triangle mesh in its own (local) coordinates, before the scene's transform places it.
+#include "weft/core/types.hpp"
+
+namespace weft::scene {
+
+/// Vertex positions and triangles of one cloth before placement.
+struct TriangleMesh {
+  Vec3s positions;  ///< #V x 3, metres
+  Tris triangles;   ///< #F x 3, vertex indices
+};
+
+}  // namespace weft::scene

@@ -1,0 +1,43 @@
+#include "weft/sim/plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace weft::sim {
+
+Plan make_plan(const scene::Scene& scene, const World& world, const std::string& dir) {
+  Plan p;
+  const model::ClothSystem& s = world.system();
+  p.vertices = s.vertex_count;
+  p.triangles = int(s.triangles.size());
+  p.edges = int(s.edges.size());
+  p.hinges = int(s.hinges.size());
+  p.pinned = int(std::count(s.is_pinned.begin(), s.is_pinned.end(), 1));
+  p.frames = scene.frames.end - scene.frames.start;
+  p.stable_dt = world.stable_dt();
+  p.dt = std::min(scene.solver.dt_max, world.stable_dt());
+  p.substeps_per_frame = std::ceil(1.0 / scene.frames.fps / p.dt);
+
+  const bool has_obstacles = !scene.obstacles.empty();
+  p.stages = {
+      {"modelling", true, "membrane stretch/shear on " + std::to_string(p.triangles) + " triangles, bending on " +
+                              std::to_string(p.hinges) + " hinges, gravity"},
+      {"time integration", true, "Bridson 2003: explicit elastic, implicit damping (CG), adaptive dt"},
+      {"pins", p.pinned > 0,
+       p.pinned > 0 ? std::to_string(p.pinned) + " pinned vertices" : "left out: no pins"},
+      {"strain limiting", true, "edges within " + std::to_string(scene.solver.strain_limit * 100.0) + "% per step"},
+      {"obstacle contact", has_obstacles,
+       has_obstacles ? std::to_string(scene.obstacles.size()) + " analytic obstacles, forecasting + Coulomb friction"
+                     : "left out: no obstacles"},
+      {"character SDF", false, "left out: no mesh obstacles"},
+      {"self-collision", false, "left out: solver.self_collision is false"},
+      {"hdf5 cache", scene.output.hdf5, scene.output.hdf5 ? "cache.h5" : "left out: output.hdf5 is false"},
+      {"obj sequence", scene.output.obj, scene.output.obj ? "obj/<cloth>.<frame>.obj" : "left out: output.obj is false"},
+  };
+  if (scene.output.hdf5) p.outputs.push_back(dir + "/cache.h5");
+  if (scene.output.obj) p.outputs.push_back(dir + "/obj/");
+  p.outputs.push_back(dir + "/run.json");
+  return p;
+}
+
+}  // namespace weft::sim

@@ -1,0 +1,74 @@
+#pragma once
+// The simulated world: cloth system, obstacles, pins, solver settings and the state, with one step of
+// Bridson, Marino, Fedkiw 2003. dt control and caching live outside (stepper.hpp, run.hpp).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "weft/model/cloth_system.hpp"
+#include "weft/model/forces.hpp"
+#include "weft/obstacle/obstacle.hpp"
+#include "weft/obstacle/rigid_motion.hpp"
+#include "weft/response/obstacle_contact.hpp"
+#include "weft/scene/scene.hpp"
+
+namespace weft::sim {
+
+struct State {
+  Vec3s x;          ///< #V x 3, m
+  Vec3s v;          ///< #V x 3, m/s
+  double t = 0.0;   ///< s since frame start
+};
+
+/// What one step did, or why it was rejected (the state is then the start-of-step state again).
+struct StepReport {
+  bool is_accepted = false;
+  std::string failed_stage;   ///< "integrate", "strain limit", "obstacle contact" or "nan"
+  std::string detail;
+  int cg_iterations = 0;
+  int contacts = 0;
+  double max_strain = 0.0;
+};
+
+/// A pin group: vertices held at the rigid motion of their rest positions.
+struct PinTrack {
+  std::vector<int> vertices;   ///< global vertex indices
+  obstacle::RigidMotion motion;
+};
+
+class World {
+ public:
+  /// Builds the world from a resolved scene. Throws InputError for what the scene cannot run.
+  explicit World(const scene::Scene& scene);
+
+  /// Advances the state from t to t1 (s) in one step; on failure restores the state and says why.
+  StepReport step(double t1);
+
+  const State& state() const { return state_; }
+  const model::ClothSystem& system() const { return system_; }
+  const obstacle::Obstacles& obstacles() const { return obstacles_; }
+  const scene::Solver& solver() const { return solver_; }
+  /// Largest stable dt of the explicit elastic step, s (cfl included).
+  double stable_dt() const { return stable_dt_; }
+  /// Bound on the distance a vertex may travel in one step, m.
+  double max_step_displacement() const { return max_step_displacement_; }
+
+ private:
+  void pin_velocities(double t0, double t1, Vec3s& v_half, Vec3s& v_end) const;
+  response::ContactReport respond(double t1, double dt, Vec3s& v);
+
+  model::ClothSystem system_;
+  model::InternalForces forces_;
+  obstacle::Obstacles obstacles_;
+  std::vector<response::ContactSettings> contact_;
+  response::ContactMemory contact_memory_;  // per step, kept to avoid reallocation
+  std::vector<PinTrack> pins_;
+  scene::Solver solver_;
+  Vec3 gravity_;
+  State state_;
+  Vec3s f_elastic_;  ///< elastic forces at state_.x (the damping operator is linearised there too)
+  double stable_dt_ = 0.0;
+  double max_step_displacement_ = 0.0;
+};
+
+}  // namespace weft::sim

@@ -1,0 +1,190 @@
+// Internal forces: gradients against central differences, momentum conservation, damping symmetry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "weft/core/error.hpp"
+#include "weft/model/bending.hpp"
+#include "weft/model/cloth_system.hpp"
+#include "weft/model/forces.hpp"
+#include "weft/model/membrane.hpp"
+
+namespace weft::model {
+namespace {
+
+// A 4 x 3 vertex patch, 0.3 m x 0.2 m, in the XZ plane, alternating diagonals: enough for hinges of both kinds.
+scene::Cloth small_patch() {
+  scene::Cloth c;
+  c.name = "patch";
+  c.pointer = "/cloths/0";
+  const int nx = 4, nz = 3;
+  for (int j = 0; j < nz; ++j)
+    for (int i = 0; i < nx; ++i) c.positions.emplace_back(0.1 * i, 0.0, 0.1 * j);
+  for (int j = 0; j + 1 < nz; ++j) {
+    for (int i = 0; i + 1 < nx; ++i) {
+      const int a = i + nx * j, b = a + 1, d = a + nx, e = d + 1;
+      if ((i + j) % 2 == 0) {
+        c.triangles.push_back({a, e, b});
+        c.triangles.push_back({a, d, e});
+      } else {
+        c.triangles.push_back({a, d, b});
+        c.triangles.push_back({b, d, e});
+      }
+    }
+  }
+  c.material.density = 0.15;
+  c.material.stretch_stiffness = 261.0;
+  c.material.shear_stiffness = 105.0;
+  c.material.bending_stiffness = 1.2e-5;
+  c.material.damping = 1e-3;
+  c.material.thickness = 3e-4;
+  return c;
+}
+
+Vec3s perturbed(const Vec3s& x, double amount, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-amount, amount);
+  Vec3s y = x;
+  for (Vec3& p : y) p += Vec3(u(rng), u(rng), u(rng));
+  return y;
+}
+
+TEST(Bending, ModesAreTheGradientOfTheAngle) {
+  const Vec3 x[4] = {{0.3, 0.1, 0.9}, {0.5, -0.2, -0.8}, {0.0, 0.0, 0.0}, {1.0, 0.1, 0.05}};
+  const HingeModes m = hinge_modes(x[0], x[1], x[2], x[3]);
+  ASSERT_FALSE(m.is_degenerate);
+  // Central differences with h = 1e-6 m: truncation O(h^2 theta''') ~ 1e-12, round-off ~ eps / h ~ 2e-10.
+  const double h = 1e-6;
+  for (int k = 0; k < 4; ++k) {
+    for (int d = 0; d < 3; ++d) {
+      Vec3 p[4] = {x[0], x[1], x[2], x[3]}, q[4] = {x[0], x[1], x[2], x[3]};
+      p[k][d] += h;
+      q[k][d] -= h;
+      const double numeric = (hinge_angle(p[0], p[1], p[2], p[3]) - hinge_angle(q[0], q[1], q[2], q[3])) / (2 * h);
+      EXPECT_NEAR(m.u[k][d], numeric, 1e-8 + 1e-7 * std::abs(numeric)) << "vertex " << k << " axis " << d;
+    }
+  }
+}
+
+TEST(Bending, FlatHingeHasZeroAngleAndSignFollowsTheFold) {
+  const Vec3 x3(0, 0, 0), x4(1, 0, 0);
+  EXPECT_NEAR(hinge_angle({0.5, 0, 1}, {0.5, 0, -1}, x3, x4), 0.0, 1e-15);
+  EXPECT_NEAR(hinge_modes({0.5, 0, 1}, {0.5, 0, -1}, x3, x4).sin_half, 0.0, 1e-15);
+  // Lifting wing x1 along its normal increases theta by definition of u1 = d theta / d x1.
+  const HingeModes flat = hinge_modes({0.5, 0, 1}, {0.5, 0, -1}, x3, x4);
+  const Vec3 lifted_x1 = Vec3(0.5, 0, 1) + 0.01 * flat.u[0].normalized();
+  const double lifted = hinge_angle(lifted_x1, {0.5, 0, -1}, x3, x4);
+  EXPECT_GT(lifted, 0.0);
+  // sin(theta/2) from the normals agrees with the angle to round-off.
+  EXPECT_NEAR(hinge_modes(lifted_x1, {0.5, 0, -1}, x3, x4).sin_half, std::sin(0.5 * lifted), 1e-15);
+}
+
+TEST(Membrane, ForcesAreTheNegativeEnergyGradient) {
+  const ClothSystem s = build_cloth_system({small_patch()});
+  const Vec3s x = perturbed(s.rest, 0.02, 7);
+  InternalForces forces(s);
+  Vec3s f;
+  forces.elastic(x, f);
+  // Energy differences with h = 1e-7 m. The energy is ~1e-1 J, so round-off in E is ~1e-17 J and
+  // in the difference quotient ~1e-10 N; truncation O(h^2) ~ 1e-12 N. Forces are ~1 N.
+  const double h = 1e-7;
+  for (int v = 0; v < s.vertex_count; ++v) {
+    for (int d = 0; d < 3; ++d) {
+      Vec3s p = x, q = x;
+      p[v][d] += h;
+      q[v][d] -= h;
+      const double numeric = -(forces.energy(p) - forces.energy(q)) / (2 * h);
+      EXPECT_NEAR(f[v][d], numeric, 1e-6 + 1e-6 * std::abs(numeric)) << "vertex " << v << " axis " << d;
+    }
+  }
+}
+
+TEST(InternalForces, ConserveLinearAndAngularMomentum) {
+  const ClothSystem s = build_cloth_system({small_patch()});
+  const Vec3s x = perturbed(s.rest, 0.03, 11);
+  const Vec3s v = perturbed(Vec3s(s.vertex_count, Vec3::Zero()), 1.0, 12);
+  InternalForces forces(s);
+  Vec3s f, fd;
+  forces.elastic(x, f);
+  forces.damping(v, fd);
+  for (const Vec3s* g : {&f, &fd}) {
+    Vec3 sum = Vec3::Zero(), torque = Vec3::Zero();
+    double scale = 0.0;
+    for (int i = 0; i < s.vertex_count; ++i) {
+      sum += (*g)[i];
+      torque += x[i].cross((*g)[i]);
+      scale += (*g)[i].norm();
+    }
+    ASSERT_GT(scale, 0.0);
+    // Internal forces cancel exactly in exact arithmetic: round-off relative to the force scale.
+    EXPECT_LT(sum.norm(), 1e-12 * scale);
+    EXPECT_LT(torque.norm(), 1e-12 * scale);
+  }
+}
+
+TEST(InternalForces, DampingIsLinearSymmetricAndDissipative) {
+  const ClothSystem s = build_cloth_system({small_patch()});
+  const Vec3s x = perturbed(s.rest, 0.03, 21);
+  InternalForces forces(s);
+  Vec3s f, fa, fb, fab;
+  forces.elastic(x, f);
+  const Vec3s a = perturbed(Vec3s(s.vertex_count, Vec3::Zero()), 1.0, 22);
+  const Vec3s b = perturbed(Vec3s(s.vertex_count, Vec3::Zero()), 1.0, 23);
+  Vec3s ab(s.vertex_count);
+  for (int i = 0; i < s.vertex_count; ++i) ab[i] = 2.0 * a[i] - 3.0 * b[i];
+  forces.damping(a, fa);
+  forces.damping(b, fb);
+  forces.damping(ab, fab);
+  double a_fb = 0, b_fa = 0, a_fa = 0, scale = 0;
+  for (int i = 0; i < s.vertex_count; ++i) {
+    // Linear: f(2a - 3b) = 2 f(a) - 3 f(b), to round-off of the force scale.
+    EXPECT_LT((fab[i] - (2.0 * fa[i] - 3.0 * fb[i])).norm(), 1e-12 * (fa[i].norm() + fb[i].norm() + 1.0));
+    a_fb += a[i].dot(fb[i]);
+    b_fa += b[i].dot(fa[i]);
+    a_fa += a[i].dot(fa[i]);
+    scale += std::abs(a[i].dot(fb[i]));
+  }
+  EXPECT_NEAR(a_fb, b_fa, 1e-12 * scale);  // symmetric damping matrix
+  EXPECT_LT(a_fa, 0.0);                      // dissipative: power v . f_d < 0
+}
+
+TEST(BendingForces, AreTheNegativeEnergyGradient) {
+  scene::Cloth c = small_patch();
+  c.material.stretch_stiffness = 1e-9;  // isolate bending
+  c.material.shear_stiffness = 1e-9;
+  const ClothSystem s = build_cloth_system({c});
+  const Vec3s x = perturbed(s.rest, 0.02, 31);
+  InternalForces forces(s);
+  Vec3s f;
+  forces.elastic(x, f);
+  // Bending energy ~1e-5 J: round-off of the quotient ~1e-21 / 1e-7 = 1e-14 N; forces ~1e-4 N.
+  const double h = 1e-7;
+  for (int v = 0; v < s.vertex_count; ++v) {
+    for (int d = 0; d < 3; ++d) {
+      Vec3s p = x, q = x;
+      p[v][d] += h;
+      q[v][d] -= h;
+      const double numeric = -(forces.energy(p) - forces.energy(q)) / (2 * h);
+      EXPECT_NEAR(f[v][d], numeric, 1e-9 + 1e-6 * std::abs(numeric));
+    }
+  }
+}
+
+TEST(ClothSystem, LumpedMassIsDensityTimesArea) {
+  const ClothSystem s = build_cloth_system({small_patch()});
+  double total = 0;
+  for (double m : s.mass) total += m;
+  EXPECT_NEAR(total, 0.15 * 0.3 * 0.2, 1e-15);  // round-off of a sum of 12 terms
+  EXPECT_EQ(s.edges.size(), 3u * 3 + 4u * 2 + 6u);  // horizontal + vertical + diagonals
+  EXPECT_EQ(s.hinges.size(), s.edges.size() - 10u);  // interior edges: all but the 10 on the boundary
+}
+
+TEST(ClothSystem, RejectsInconsistentWinding) {
+  scene::Cloth c = small_patch();
+  std::swap(c.triangles[0][1], c.triangles[0][2]);
+  EXPECT_THROW(build_cloth_system({c}), InputError);
+}
+
+}  // namespace
+}  // namespace weft::model
