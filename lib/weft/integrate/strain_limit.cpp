@@ -5,8 +5,20 @@
 
 namespace weft::integrate {
 
+namespace {
+
+// The velocity change dv of a vertex, less any part into its contact's obstacle.
+Vec3 outside(const Vec3& dv, const Vec3s& contact_normal, int vertex) {
+  if (contact_normal.empty()) return dv;
+  const Vec3& n = contact_normal[vertex];
+  const double into = dv.dot(n);
+  return into < 0.0 ? Vec3(dv - into * n) : dv;
+}
+
+}  // namespace
+
 StrainReport limit_strain(const model::ClothSystem& s, const Vec3s& x, double dt, double limit, int max_sweeps,
-                          Vec3s& v) {
+                          const Vec3s& contact_normal, Vec3s& v) {
   StrainReport report;
   // Aim slightly inside the limit so round-off in x + dt v cannot leave an edge just over it.
   const double hi = 1.0 + limit * (1.0 - 1e-6), lo = 1.0 - limit * (1.0 - 1e-6);
@@ -26,8 +38,8 @@ StrainReport limit_strain(const model::ClothSystem& s, const Vec3s& x, double dt
       ++report.corrected_edges;
       const double target = std::clamp(ratio, lo, hi) * e.rest_length;
       const Vec3 dv = (len - target) / dt / (wa + wb) * (d / len);  // momentum change along the edge
-      v[e.a] += wa * dv;
-      v[e.b] -= wb * dv;
+      v[e.a] += outside(wa * dv, contact_normal, e.a);
+      v[e.b] += outside(-wb * dv, contact_normal, e.b);
     }
     if (is_clean) break;
   }

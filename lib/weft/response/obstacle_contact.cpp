@@ -11,6 +11,7 @@ namespace weft::response {
 void ContactMemory::reset(int vertices, size_t obstacles) {
   target.assign(size_t(vertices) * obstacles, std::numeric_limits<double>::quiet_NaN());
   push.assign(vertices, Vec3::Zero());
+  normal.assign(vertices, Vec3::Zero());
 }
 
 double forecast_distance(double phi, double offset, double tau) {
@@ -40,6 +41,7 @@ ContactReport respond_to_obstacles(const model::ClothSystem& s, const obstacle::
           // Interface forecasting: the predicted point goes along the normal to its mapped distance.
           target = forecast_distance(hit.phi, offset, tau);
         }
+        memory.normal[i] = hit.normal;
         if (hit.phi >= target) continue;
         const double dv_n = (target - hit.phi) / dt;
         const Vec3 rel = v[i] - hit.velocity;
@@ -52,6 +54,7 @@ ContactReport respond_to_obstacles(const model::ClothSystem& s, const obstacle::
         const double keep = rel_t_norm > 0.0 ? std::max(1.0 - mu * stop / rel_t_norm, 0.0) : 0.0;
         v[i] = hit.velocity + (rel_n + dv_n) * hit.normal + keep * rel_t;
         memory.push[i] += (dv_n - stop) * hit.normal;
+        memory.normal[i] = hit.normal;
         ++local_contacts;
         is_touched = true;
       }

@@ -34,6 +34,9 @@ struct ContactMemory {
   /// uses it for the position update and then removes it from the velocity, so a point resting in the band
   /// does not bounce out of it (a bounce would skip friction in the next step and let cloth creep).
   Vec3s push;
+  /// Per vertex, the outward normal of its latest contact in this step (zero when none), so that strain
+  /// limiting does not pull contact points back into the obstacle.
+  Vec3s normal;
   /// Clears the memory for a step of `vertices` vertices and `obstacles` obstacles.
   void reset(int vertices, size_t obstacles);
 };

@@ -103,7 +103,8 @@ StepReport World::step(double t1) {
   for (int round = 0; round < kRespondRounds; ++round) {
     contact = respond(t1, dt, v_half);
     const integrate::StrainReport strain =
-        integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, v_half);
+        integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations,
+                                contact_memory_.normal, v_half);
     if (strain.corrected_edges == 0) break;
     if (round + 1 == kRespondRounds) contact = respond(t1, dt, v_half);
   }

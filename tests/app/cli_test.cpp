@@ -1,0 +1,200 @@
+// The CLI end to end: exit codes (README.md, "Exit codes"), messages that name the file and field, outputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run_weft(const std::string& args) {
+  Result r;
+  const std::string command = std::string(WEFT_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path temp_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(::testing::TempDir()) / "weft_cli_tests" / info->name();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path write(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+
+// A small valid scene: a 0.5 m sheet over a sphere, 3 frames. `material` and `extra` splice in variations.
+std::string scene_text(const std::string& material = R"("preset": "cotton")", const std::string& mesh =
+                           R"({"grid": {"size": [0.5, 0.5], "resolution": [6, 6]}})",
+                       const std::string& output = R"("hdf5": true, "obj": true)") {
+  return R"({
+  "frames": {"start": 1, "end": 3, "fps": 24},
+  "cloths": [{"name": "sheet", "mesh": )" + mesh + R"(,
+              "transform": {"translate": [0, 0.3, 0]},
+              "material": {)" + material + R"(}}],
+  "obstacles": [{"name": "ball", "shape": {"sphere": {"radius": 0.2}}}],
+  "output": {"dir": "unused", )" + output + R"(}
+})";
+}
+
+TEST(Cli, VersionAndUsage) {
+  EXPECT_EQ(run_weft("--version").exit_code, 0);
+  EXPECT_NE(run_weft("--version").output.find("weft "), std::string::npos);
+  EXPECT_EQ(run_weft("run").exit_code, 2);                  // missing scene argument
+  EXPECT_EQ(run_weft("run a.json --bogus").exit_code, 2);   // unknown option
+  EXPECT_EQ(run_weft("frobnicate").exit_code, 2);           // unknown subcommand
+  EXPECT_EQ(run_weft("--help").exit_code, 0);
+}
+
+TEST(Cli, RunWritesTheRequestedOutputs) {
+  const fs::path dir = temp_dir();
+  const fs::path scene = write(dir / "s.json", scene_text());
+  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "cache.h5"));
+  for (int f = 1; f <= 3; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "sheet.%04d.obj", f);
+    EXPECT_TRUE(fs::exists(dir / "out" / "obj" / name)) << name;
+  }
+  const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
+  ASSERT_EQ(log["frames"].size(), 3u);
+  for (const char* key : {"frame", "time", "wall_seconds", "substeps", "min_obstacle_distance", "penetrating_vertices",
+                          "max_strain"})
+    EXPECT_TRUE(log["frames"][1].contains(key)) << key;
+  EXPECT_EQ(log["totals"]["exit_code"], 0);
+  EXPECT_EQ(log["frames"][0]["substeps"], 0);  // frame `start` is the initial state, written as it is
+}
+
+TEST(Cli, OutputsNotAskedForAreNotWritten) {
+  const fs::path dir = temp_dir();
+  const fs::path scene = write(dir / "s.json", scene_text(R"("preset": "cotton")",
+                                                          R"({"grid": {"size": [0.5, 0.5], "resolution": [6, 6]}})",
+                                                          R"("hdf5": false, "obj": false)"));
+  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string() + " --frames 1:2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "cache.h5"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "obj"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "run.json"));
+}
+
+TEST(Cli, CheckPrintsThePlanAndWhatItLeavesOut) {
+  const fs::path dir = temp_dir();
+  const fs::path scene = write(dir / "s.json", scene_text());
+  const Result r = run_weft("check " + scene.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("36 vertices, 50 triangles"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("skip  self-collision"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("skip  pins"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("run   obstacle contact"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("substeps per frame"), std::string::npos) << r.output;
+}
+
+struct BadScene {
+  const char* name;
+  std::string material;
+  std::string mesh;
+  int exit_code;
+  std::string expected;  // a substring: file, JSON pointer and what was wrong
+};
+
+TEST(Cli, BadScenesNameTheFileAndPointer) {
+  const std::string grid = R"({"grid": {"size": [0.5, 0.5], "resolution": [6, 6]}})";
+  const BadScene cases[] = {
+      {"misspelt key", R"("preset": "cotton", "densty": 0.1)", grid, 2,
+       "/cloths/0/material/densty: unknown key; did you mean 'density'?"},
+      {"wrong type", R"("preset": "cotton", "density": "heavy")", grid, 2, "/cloths/0/material/density: expected"},
+      {"negative density", R"("preset": "cotton", "density": -1)", grid, 2,
+       "/cloths/0/material/density: expected a number > 0, got -1"},
+      {"unknown preset", R"("preset": "denim")", grid, 2, "/cloths/0/material/preset"},
+      {"missing mesh", R"("preset": "cotton")", R"({"file": "no_such_mesh.obj"})", 3, "/cloths/0/mesh/file"},
+  };
+  for (const BadScene& c : cases) {
+    const fs::path dir = temp_dir();
+    const fs::path scene = write(dir / "bad.json", scene_text(c.material, c.mesh));
+    for (const char* command : {"run", "check"}) {
+      const Result r = run_weft(std::string(command) + " " + scene.string() + " -o " + (dir / "out").string());
+      if (std::string(command) == "check") continue;  // check takes no -o; covered below
+      EXPECT_EQ(r.exit_code, c.exit_code) << c.name << ": " << r.output;
+      EXPECT_NE(r.output.find(scene.string() + ":"), std::string::npos) << c.name << ": " << r.output;
+      EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.name << ": " << r.output;
+    }
+    const Result checked = run_weft("check " + scene.string());
+    EXPECT_EQ(checked.exit_code, c.exit_code) << c.name << ": " << checked.output;
+  }
+}
+
+TEST(Cli, MissingSceneFileIsAnIoError) {
+  const Result r = run_weft("run /nonexistent/scene.json");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/scene.json"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadFrameRangeIsAUsageError) {
+  const fs::path dir = temp_dir();
+  const fs::path scene = write(dir / "s.json", scene_text());
+  EXPECT_EQ(run_weft("run " + scene.string() + " --frames 2:9 -o " + (dir / "o").string()).exit_code, 2);
+  EXPECT_EQ(run_weft("run " + scene.string() + " --frames x -o " + (dir / "o").string()).exit_code, 2);
+}
+
+TEST(Cli, UnwritableOutputIsAnIoError) {
+  const fs::path dir = temp_dir();
+  const fs::path scene = write(dir / "s.json", scene_text());
+  write(dir / "file", "not a directory");
+  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "file" / "out").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+}
+
+TEST(Cli, PenetrationAtFrameEndExitsFour) {
+  // A pinned vertex held inside the sphere cannot be pushed out: the quality check fails.
+  const fs::path dir = temp_dir();
+  std::string text = scene_text();
+  text.replace(text.find(R"("material")"), 0, R"("pins": [{"vertices": [14]}], )");
+  text.replace(text.find("[0, 0.3, 0]"), 11, "[0, 0.15, 0]");
+  const fs::path scene = write(dir / "s.json", text);
+  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("quality check failed"), std::string::npos) << r.output;
+  const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
+  EXPECT_EQ(log["totals"]["exit_code"], 4);
+}
+
+TEST(Cli, SolverFailureBelowDtMinExitsOne) {
+  // Two pins pulled apart to twice their distance: no step can keep the edges within the strain limit.
+  const fs::path dir = temp_dir();
+  std::string text = scene_text();
+  text.replace(text.find(R"("material")"), 0,
+               R"("pins": [{"vertices": [0]}, {"vertices": [5], "motion": [{"time": 0, "translate": [0, 0, 0]},
+                  {"time": 0.05, "translate": [1, 0, 0]}]}], )");
+  text.replace(text.find(R"("frames")"), 0, R"("solver": {"dt_min": 1e-5}, )");
+  const fs::path scene = write(dir / "s.json", text);
+  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("frame 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("strain limit"), std::string::npos) << r.output;
+  const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
+  EXPECT_EQ(log["totals"]["exit_code"], 1);
+}
+
+}  // namespace
