@@ -105,10 +105,11 @@ TEST(InternalForces, ConserveLinearAndAngularMomentum) {
   const Vec3s x = perturbed(s.rest, 0.03, 11);
   const Vec3s v = perturbed(Vec3s(s.vertex_count, Vec3::Zero()), 1.0, 12);
   InternalForces forces(s);
-  Vec3s f, fd;
+  Vec3s f, fd, fb;
   forces.elastic(x, f);
   forces.damping(v, fd);
-  for (const Vec3s* g : {&f, &fd}) {
+  forces.bending_damping(v, fb);
+  for (const Vec3s* g : {&f, &fd, &fb}) {
     Vec3 sum = Vec3::Zero(), torque = Vec3::Zero();
     double scale = 0.0;
     for (int i = 0; i < s.vertex_count; ++i) {

@@ -256,8 +256,8 @@ TEST(SceneErrors, DuplicateObstacleNames) {
 }
 
 TEST(SceneErrors, NameWithForbiddenCharacters) {
-  const std::string text =
-      R"({"frames": {"end": 2}, "cloths": [{"name": "my sheet", "mesh": {"grid": {"size": [1, 1], "resolution": [2, 2]}}, "material": {"preset": "wool"}}]})";
+  // The name is read first, so the rest of the cloth can stay out.
+  const std::string text = R"({"frames": {"end": 2}, "cloths": [{"name": "my sheet"}]})";
   EXPECT_EQ(input_error(text),
             "scenes/x.json:1:44: /cloths/0/name: expected a name of letters, digits, '_', '.' and '-' (it names "
             "files), other than '.' and '..', got \"my sheet\"");
@@ -316,6 +316,22 @@ TEST(SceneErrors, PlaneTakesNoKeys) {
             "scenes/x.json:4:51: /obstacles/0/shape/plane/normal: unknown key; this object takes no keys");
 }
 
+TEST(SceneErrors, UnknownKeyInAOneKeyObjectNamesThatKey) {
+  const std::string text = R"({
+  "frames": {"end": 10},
+  "cloths": [{"name": "c", "mesh": {"grid": {"size": [1, 1], "resolution": [2, 2]}}, "material": {"preset": "wool"}}],
+  "obstacles": [{"name": "o", "shape": {"box": {"radius": 1}}}]
+})";
+  EXPECT_EQ(input_error(text),
+            "scenes/x.json:4:49: /obstacles/0/shape/box/radius: unknown key; the only key here is 'size'");
+}
+
+TEST(SceneErrors, EmptyTextIsASyntaxError) {
+  EXPECT_EQ(input_error(""),
+            "scenes/x.json:1:1: syntax error: while parsing value - unexpected end of input; expected '[', '{', or "
+            "a literal");
+}
+
 TEST(SceneErrors, SelfCollisionIsRefused) {
   const std::string text = R"({
   "frames": {"end": 10},
@@ -366,8 +382,9 @@ TEST(SceneErrors, MeshNeedsExactlyOneOfGridOrFile) {
 }
 
 TEST(SceneErrors, GridResolutionCountsVertices) {
+  // The mesh is read before the material, so the material can stay out.
   const std::string text =
-      R"({"frames": {"end": 2}, "cloths": [{"name": "c", "mesh": {"grid": {"size": [1, 1], "resolution": [1, 4]}}, "material": {"preset": "wool"}}]})";
+      R"({"frames": {"end": 2}, "cloths": [{"name": "c", "mesh": {"grid": {"size": [1, 1], "resolution": [1, 4]}}}]})";
   EXPECT_EQ(input_error(text), "scenes/x.json:1:98: /cloths/0/mesh/grid/resolution/0: expected an integer >= 2, got 1");
 }
 

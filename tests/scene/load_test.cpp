@@ -13,6 +13,9 @@ namespace {
 
 using test::is_near;
 
+// Values parsed from the text, copied, or scaled by a power of two are exact and compared with ==; values that
+// went through arithmetic are compared with the tolerances below.
+
 // Positions go through one scale, one quaternion rotation and one translation of O(1) values: each step
 // rounds at 1.1e-16 relative, so 1e-14 m absolute (for coordinates up to ~5 m) with 1e-14 relative is ample.
 constexpr double kPosAbs = 1e-14;  // m

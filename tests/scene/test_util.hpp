@@ -19,7 +19,7 @@ inline ::testing::AssertionResult is_near(double actual, double expected, double
                                        << abs << " + rel " << rel << ")";
 }
 
-/// Componentwise is_near, with the relative part scaled by |expected| (the vector's norm).
+/// |actual - expected| <= abs + rel * |expected| in the Euclidean norm.
 inline ::testing::AssertionResult is_near(const Vec3& actual, const Vec3& expected, double abs, double rel) {
   const double error = (actual - expected).norm();
   if (error <= abs + rel * expected.norm()) return ::testing::AssertionSuccess();

@@ -1,13 +1,32 @@
 #include "weft/integrate/damped_solve.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <tbb/parallel_for.h>
 
 namespace weft::integrate {
 namespace {
 
+// Fixed blocks, summed in block order: the same result whatever the number of threads.
+constexpr int kBlock = 1024;
+
+template <class F>
+void for_each_vertex(int n, F&& body) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, kBlock), [&](const tbb::blocked_range<int>& r) {
+    for (int i = r.begin(); i != r.end(); ++i) body(i);
+  });
+}
+
 double dot(const Vec3s& a, const Vec3s& b) {
-  double sum = 0.0;  // serial on purpose: a fixed summation order keeps results thread-count independent
-  for (size_t i = 0; i < a.size(); ++i) sum += a[i].dot(b[i]);
+  const int n = int(a.size()), blocks = (n + kBlock - 1) / kBlock;
+  std::vector<double> partial(blocks, 0.0);
+  tbb::parallel_for(0, blocks, [&](int k) {
+    double sum = 0.0;
+    for (int i = k * kBlock; i < std::min(n, (k + 1) * kBlock); ++i) sum += a[i].dot(b[i]);
+    partial[k] = sum;
+  });
+  double sum = 0.0;
+  for (double p : partial) sum += p;
   return sum;
 }
 
@@ -27,7 +46,7 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
   }
   auto apply = [&](const Vec3s& x, Vec3s& out) {  // out = (M + h D) x on free rows, 0 on pinned rows
     forces.damping(x, damp);
-    for (int i = 0; i < n; ++i) out[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(s.mass[i] * x[i] - h * damp[i]);
+    for_each_vertex(n, [&](int i) { out[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(s.mass[i] * x[i] - h * damp[i]); });
   };
   apply(v_out, q);
   double b_norm = 0.0;
@@ -37,7 +56,7 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
   }
   b_norm = std::sqrt(b_norm);
   auto precondition = [&](const Vec3s& in, Vec3s& out) {  // Jacobi on the mass, the dominant diagonal
-    for (int i = 0; i < n; ++i) out[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(in[i] / s.mass[i]);
+    for_each_vertex(n, [&](int i) { out[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(in[i] / s.mass[i]); });
   };
   precondition(r, z);
   p = z;
@@ -49,15 +68,15 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
     const double pq = dot(p, q);
     if (!(pq > 0.0)) break;  // a non-positive curvature: D lost definiteness (degenerate elements)
     const double alpha = rz / pq;
-    for (int i = 0; i < n; ++i) {
+    for_each_vertex(n, [&](int i) {
       v_out[i] += alpha * p[i];
       r[i] -= alpha * q[i];
-    }
+    });
     precondition(r, z);
     const double rz_next = dot(r, z);
     const double beta = rz_next / rz;
     rz = rz_next;
-    for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+    for_each_vertex(n, [&](int i) { p[i] = z[i] + beta * p[i]; });
     ++report.iterations;
   }
   report.relative_residual = b_norm > 0.0 ? std::sqrt(std::max(rz, 0.0)) / b_norm : 0.0;

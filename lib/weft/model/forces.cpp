@@ -46,6 +46,11 @@ void InternalForces::damping(const Vec3s& v, Vec3s& f) {
     const Tri& t = s.triangles[i];
     membrane_damping_forces(s.tri_rest[i], deformation_[i], v[t[0]], v[t[1]], v[t[2]], &tri_force_[3 * i]);
   });
+  gather_triangles(f);
+}
+
+void InternalForces::bending_damping(const Vec3s& v, Vec3s& f) {
+  const ClothSystem& s = system_;
   parallel_over(s.hinges.size(), [&](size_t i) {
     const Hinge& h = s.hinges[i];
     const HingeModes& m = modes_[i];
@@ -54,7 +59,29 @@ void InternalForces::damping(const Vec3s& v, Vec3s& f) {
     for (int k = 0; k < 4; ++k) theta_dot += m.u[k].dot(v[h.v[k]]);
     for (int k = 0; k < 4; ++k) hinge_force_[4 * i + k] = (-h.damping * theta_dot) * m.u[k];
   });
-  gather(f);
+  gather_hinges(f);
+}
+
+void InternalForces::gather_triangles(Vec3s& f) const {
+  const ClothSystem& s = system_;
+  f.resize(s.vertex_count);
+  parallel_over(size_t(s.vertex_count), [&](size_t v) {
+    Vec3 sum = Vec3::Zero();
+    for (int k = s.tri_incidence.start[v]; k < s.tri_incidence.start[v + 1]; ++k)
+      sum += tri_force_[s.tri_incidence.slot[k]];
+    f[v] = sum;
+  });
+}
+
+void InternalForces::gather_hinges(Vec3s& f) const {
+  const ClothSystem& s = system_;
+  f.resize(s.vertex_count);
+  parallel_over(size_t(s.vertex_count), [&](size_t v) {
+    Vec3 sum = Vec3::Zero();
+    for (int k = s.hinge_incidence.start[v]; k < s.hinge_incidence.start[v + 1]; ++k)
+      sum += hinge_force_[s.hinge_incidence.slot[k]];
+    f[v] = sum;
+  });
 }
 
 void InternalForces::gather(Vec3s& f) const {

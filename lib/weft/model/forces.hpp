@@ -16,13 +16,20 @@ class InternalForces {
 
   /// Elastic forces f (#V x 3, N) at positions x (m); also linearises the damping operator at x.
   void elastic(const Vec3s& x, Vec3s& f);
-  /// Damping forces f = -D(x) v (N) for velocities v (m/s), D linearised at the last elastic() positions.
+  /// Membrane damping forces f = -D(x) v (N) for velocities v (m/s), D linearised at the last elastic()
+  /// positions: the stiff damping, which the step treats implicitly.
   void damping(const Vec3s& v, Vec3s& f);
+  /// Bending damping forces (seed equation 3.20, N) for velocities v at the last elastic() positions. Its
+  /// stiffness is ~1e-5 of the mass term for fabrics, so the step treats it explicitly, within the stability
+  /// bound of max_bending_damping_rate().
+  void bending_damping(const Vec3s& v, Vec3s& f);
   /// Total elastic energy at x, J (membrane + bending), for tests and diagnostics.
   double energy(const Vec3s& x) const;
 
  private:
-  void gather(Vec3s& f) const;
+  void gather(Vec3s& f) const;            // triangles and hinges
+  void gather_triangles(Vec3s& f) const;
+  void gather_hinges(Vec3s& f) const;
 
   const ClothSystem& system_;
   std::vector<Mat32> deformation_;            // per triangle, at the linearisation positions

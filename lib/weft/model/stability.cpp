@@ -50,4 +50,18 @@ double max_elastic_frequency(const ClothSystem& s, InternalForces& forces) {
   return std::sqrt(std::max(lambda, 0.0));
 }
 
+double max_bending_damping_rate(const ClothSystem& s) {
+  std::vector<double> row(s.vertex_count, 0.0);
+  for (const Hinge& h : s.hinges) {
+    const HingeModes m = hinge_modes(s.rest[h.v[0]], s.rest[h.v[1]], s.rest[h.v[2]], s.rest[h.v[3]]);
+    double sum = 0.0;
+    for (const Vec3& u : m.u) sum += u.norm();
+    for (int k = 0; k < 4; ++k) row[h.v[k]] += h.damping * m.u[k].norm() * sum;
+  }
+  double rate = 0.0;
+  for (int i = 0; i < s.vertex_count; ++i)
+    if (!s.is_pinned[i]) rate = std::max(rate, row[i] / s.mass[i]);
+  return rate;
+}
+
 }  // namespace weft::model

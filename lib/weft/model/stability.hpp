@@ -10,4 +10,8 @@ namespace weft::model {
 /// are held. The leapfrog step of Bridson et al. 2003 is stable for dt < 2 / omega_max.
 double max_elastic_frequency(const ClothSystem& system, InternalForces& forces);
 
+/// Bound on the decay rate (1/s) of the explicit bending damping, max_i sum_h d_h |u_i| sum_k |u_k| / m_i
+/// (Gershgorin) at rest; explicit damping is stable for dt < 2 / rate.
+double max_bending_damping_rate(const ClothSystem& system);
+
 }  // namespace weft::model

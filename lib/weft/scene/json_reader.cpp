@@ -165,6 +165,8 @@ ObjectReader::ObjectReader(const Document& doc, const nlohmann::json& value, std
       message = "unknown key; did you mean '" + *suggestion + "'?";
     } else if (keys_.empty()) {
       message = "unknown key; this object takes no keys";
+    } else if (keys_.size() == 1) {
+      message = "unknown key; the only key here is '" + keys_.front() + "'";
     } else {
       message = "unknown key; expected one of " + quoted_list(keys_);
     }

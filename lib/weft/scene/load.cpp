@@ -131,7 +131,8 @@ Scene load_scene_text(const std::string& text, const std::string& path, const st
   scene.path = path;
   if (const nlohmann::json* version = root.find("version")) {
     if (!version->is_number_integer() || version->get<long long>() != kFormatVersion) {
-      doc.fail_expected("/version", *version, std::to_string(kFormatVersion) + " (the only scene format version)");
+      doc.fail_expected(root.pointer_of("version"), *version,
+                        std::to_string(kFormatVersion) + " (the only scene format version)");
     }
   }
   scene.frames = read_frames(root);

@@ -64,6 +64,8 @@ World::World(const scene::Scene& scene)
   // membrane (tangent stiffness ~ 1 + 3 strain for Green strain), so allow for the strain limit.
   const double omega = model::max_elastic_frequency(system_, forces_) * std::sqrt(1.0 + 3.0 * solver_.strain_limit);
   stable_dt_ = omega > 0.0 ? solver_.cfl * 2.0 / omega : solver_.dt_max;
+  const double bending_rate = model::max_bending_damping_rate(system_);
+  if (bending_rate > 0.0) stable_dt_ = std::min(stable_dt_, solver_.cfl * 2.0 / bending_rate);
   max_step_displacement_ =
       solver_.max_step_displacement > 0.0 ? solver_.max_step_displacement : 0.5 * system_.shortest_edge;
   forces_.elastic(state_.x, f_elastic_);
@@ -85,6 +87,13 @@ response::ContactReport World::respond(double t1, double dt, Vec3s& v) {
   return response::respond_to_obstacles(system_, obstacles_, contact_, state_.x, t1, dt, contact_memory_, v);
 }
 
+Vec3s World::explicit_forces(const Vec3s& v) {
+  Vec3s f;
+  forces_.bending_damping(v, f);
+  for (int i = 0; i < system_.vertex_count; ++i) f[i] += f_elastic_[i];
+  return f;
+}
+
 StepReport World::step(double t1) {
   StepReport report;
   const State start = state_;
@@ -93,9 +102,11 @@ StepReport World::step(double t1) {
   Vec3s pin_half(n, Vec3::Zero()), pin_end(n, Vec3::Zero()), v_half, v_end;
   pin_velocities(state_.t, t1, pin_half, pin_end);
 
-  // Predict: elastic forces at x_n explicitly, damping implicitly (Bridson et al. 2003, Sec. 4, step 1).
+  // Predict: elastic forces and bending damping at x_n explicitly, membrane damping implicitly
+  // (Bridson et al. 2003, Sec. 4, step 1).
+  Vec3s f_explicit = explicit_forces(state_.v);
   const integrate::SolveReport first = integrate::damped_half_step(
-      system_, forces_, h, state_.v, f_elastic_, gravity_, pin_half, solver_.cg_tolerance, solver_.cg_max_iterations, v_half);
+      system_, forces_, h, state_.v, f_explicit, gravity_, pin_half, solver_.cg_tolerance, solver_.cg_max_iterations, v_half);
   // Respond: obstacle contacts with interface forecasting, and strain limiting, alternated until neither
   // changes the other's result; the last word is non-penetration (step 2).
   response::ContactReport contact;
@@ -116,8 +127,9 @@ StepReport World::step(double t1) {
   state_.t = t1;
   // Correct: elastic forces at x_{n+1}, damping implicit again (step 4).
   forces_.elastic(state_.x, f_elastic_);
+  f_explicit = explicit_forces(v_half);
   const integrate::SolveReport second = integrate::damped_half_step(
-      system_, forces_, h, v_half, f_elastic_, gravity_, pin_end, solver_.cg_tolerance, solver_.cg_max_iterations, v_end);
+      system_, forces_, h, v_half, f_explicit, gravity_, pin_end, solver_.cg_tolerance, solver_.cg_max_iterations, v_end);
   state_.v = std::move(v_end);
   report.cg_iterations = first.iterations + second.iterations;
   report.max_strain = integrate::max_edge_strain(system_, state_.x);

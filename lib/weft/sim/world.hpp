@@ -56,6 +56,7 @@ class World {
  private:
   void pin_velocities(double t0, double t1, Vec3s& v_half, Vec3s& v_end) const;
   response::ContactReport respond(double t1, double dt, Vec3s& v);
+  Vec3s explicit_forces(const Vec3s& v);  // elastic at state_.x plus bending damping at v
 
   model::ClothSystem system_;
   model::InternalForces forces_;

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Benchmarks the shipped scenes and prints a table. Not a test: figures depend on the machine.
+# Usage: scripts/bench.sh [--threads N] [scene.json ...]   (default: every scenes/*.json)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+threads=$(nproc)
+if [ "${1:-}" = "--threads" ]; then threads=$2; shift 2; fi
+scenes=("$@")
+[ ${#scenes[@]} -gt 0 ] || scenes=(scenes/*.json)
+[ -x build/bin/weft ] || scripts/setup.sh >/dev/null
+
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+printf "%-28s %8s %7s %10s %10s %11s %14s %6s %10s\n" scene vertices frames wall_s ms/frame substeps/fr ns/vert/substep exit max_strain
+for scene in "${scenes[@]}"; do
+  name=$(basename "$scene" .json)
+  vertices=$(build/bin/weft check "$scene" | sed -n 's/^cloths: [0-9]* (\([0-9]*\) vertices.*/\1/p')
+  set +e
+  build/bin/weft run "$scene" -o "$out/$name" --threads "$threads" --quiet
+  code=$?
+  set -e
+  python3 - "$out/$name/run.json" "$name" "$vertices" "$code" <<'PY'
+import json, sys
+log = json.load(open(sys.argv[1]))
+frames = [f for f in log["frames"] if f["substeps"] > 0]
+wall = sum(f["wall_seconds"] for f in frames)
+steps = sum(f["substeps"] for f in frames)
+v = int(sys.argv[3])
+strain = max(f["max_strain"] for f in log["frames"])
+print("%-28s %8d %7d %10.2f %10.1f %11.1f %14.0f %6s %10.4f" % (
+    sys.argv[2], v, len(frames), wall, 1e3 * wall / max(len(frames), 1), steps / max(len(frames), 1),
+    1e9 * wall / max(steps * v, 1), sys.argv[4], strain))
+PY
+done
