@@ -11,7 +11,8 @@ namespace weft::obstacle {
 LocalDistance plane_distance(const Vec3& x) { return {x.y(), Vec3::UnitY()}; }
 
 LocalDistance sphere_distance(const Vec3& x, double radius) {
-  const double r = x.norm();  // underflows only below 1e-154 m, where the fixed centre normal applies
+  // stableNorm: no underflow to 0 (and a non-unit normal) for tiny nonzero x.
+  const double r = x.stableNorm();
   if (!(r > 0.0)) return {-radius, Vec3::UnitY()};  // the centre: every direction is nearest; pick +y
   return {r - radius, x / r};
 }
