@@ -50,6 +50,22 @@ Vec3s perturbed(const Vec3s& x, double amount, unsigned seed) {
   return y;
 }
 
+// Forces at x against the central difference of the energy, step h (m), within abs + rel * |numeric| (N).
+void expect_negative_energy_gradient(const ClothSystem& s, const Vec3s& x, double h, double abs, double rel) {
+  InternalForces forces(s);
+  Vec3s f;
+  forces.elastic(x, f);
+  for (int v = 0; v < s.vertex_count; ++v) {
+    for (int d = 0; d < 3; ++d) {
+      Vec3s p = x, q = x;
+      p[v][d] += h;
+      q[v][d] -= h;
+      const double numeric = -(forces.energy(p) - forces.energy(q)) / (2 * h);
+      EXPECT_NEAR(f[v][d], numeric, abs + rel * std::abs(numeric)) << "vertex " << v << " axis " << d;
+    }
+  }
+}
+
 TEST(Bending, ModesAreTheGradientOfTheAngle) {
   const Vec3 x[4] = {{0.3, 0.1, 0.9}, {0.5, -0.2, -0.8}, {0.0, 0.0, 0.0}, {1.0, 0.1, 0.05}};
   const HingeModes m = hinge_modes(x[0], x[1], x[2], x[3]);
@@ -83,21 +99,9 @@ TEST(Bending, FlatHingeHasZeroAngleAndSignFollowsTheFold) {
 TEST(Membrane, ForcesAreTheNegativeEnergyGradient) {
   const ClothSystem s = build_cloth_system({small_patch()});
   const Vec3s x = perturbed(s.rest, 0.02, 7);
-  InternalForces forces(s);
-  Vec3s f;
-  forces.elastic(x, f);
   // Energy differences with h = 1e-7 m. The energy is ~1e-1 J, so round-off in E is ~1e-17 J and
   // in the difference quotient ~1e-10 N; truncation O(h^2) ~ 1e-12 N. Forces are ~1 N.
-  const double h = 1e-7;
-  for (int v = 0; v < s.vertex_count; ++v) {
-    for (int d = 0; d < 3; ++d) {
-      Vec3s p = x, q = x;
-      p[v][d] += h;
-      q[v][d] -= h;
-      const double numeric = -(forces.energy(p) - forces.energy(q)) / (2 * h);
-      EXPECT_NEAR(f[v][d], numeric, 1e-6 + 1e-6 * std::abs(numeric)) << "vertex " << v << " axis " << d;
-    }
-  }
+  expect_negative_energy_gradient(s, x, 1e-7, 1e-6, 1e-6);
 }
 
 TEST(InternalForces, ConserveLinearAndAngularMomentum) {
@@ -160,16 +164,7 @@ TEST(BendingForces, AreTheNegativeEnergyGradient) {
   Vec3s f;
   forces.elastic(x, f);
   // Bending energy ~1e-5 J: round-off of the quotient ~1e-21 / 1e-7 = 1e-14 N; forces ~1e-4 N.
-  const double h = 1e-7;
-  for (int v = 0; v < s.vertex_count; ++v) {
-    for (int d = 0; d < 3; ++d) {
-      Vec3s p = x, q = x;
-      p[v][d] += h;
-      q[v][d] -= h;
-      const double numeric = -(forces.energy(p) - forces.energy(q)) / (2 * h);
-      EXPECT_NEAR(f[v][d], numeric, 1e-9 + 1e-6 * std::abs(numeric));
-    }
-  }
+  expect_negative_energy_gradient(s, x, 1e-7, 1e-9, 1e-6);
 }
 
 TEST(ClothSystem, LumpedMassIsDensityTimesArea) {

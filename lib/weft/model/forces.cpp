@@ -62,37 +62,23 @@ void InternalForces::bending_damping(const Vec3s& v, Vec3s& f) {
   gather_hinges(f);
 }
 
-void InternalForces::gather_triangles(Vec3s& f) const {
-  const ClothSystem& s = system_;
-  f.resize(s.vertex_count);
-  parallel_over(size_t(s.vertex_count), [&](size_t v) {
-    Vec3 sum = Vec3::Zero();
-    for (int k = s.tri_incidence.start[v]; k < s.tri_incidence.start[v + 1]; ++k)
-      sum += tri_force_[s.tri_incidence.slot[k]];
-    f[v] = sum;
-  });
-}
+void InternalForces::gather_triangles(Vec3s& f) const { gather_into(f, true, false); }
 
-void InternalForces::gather_hinges(Vec3s& f) const {
-  const ClothSystem& s = system_;
-  f.resize(s.vertex_count);
-  parallel_over(size_t(s.vertex_count), [&](size_t v) {
-    Vec3 sum = Vec3::Zero();
-    for (int k = s.hinge_incidence.start[v]; k < s.hinge_incidence.start[v + 1]; ++k)
-      sum += hinge_force_[s.hinge_incidence.slot[k]];
-    f[v] = sum;
-  });
-}
+void InternalForces::gather_hinges(Vec3s& f) const { gather_into(f, false, true); }
 
-void InternalForces::gather(Vec3s& f) const {
+void InternalForces::gather(Vec3s& f) const { gather_into(f, true, true); }
+
+void InternalForces::gather_into(Vec3s& f, bool has_triangles, bool has_hinges) const {
   const ClothSystem& s = system_;
   f.resize(s.vertex_count);
   parallel_over(size_t(s.vertex_count), [&](size_t v) {
     Vec3 sum = Vec3::Zero();
-    for (int k = s.tri_incidence.start[v]; k < s.tri_incidence.start[v + 1]; ++k)
-      sum += tri_force_[s.tri_incidence.slot[k]];
-    for (int k = s.hinge_incidence.start[v]; k < s.hinge_incidence.start[v + 1]; ++k)
-      sum += hinge_force_[s.hinge_incidence.slot[k]];
+    if (has_triangles)
+      for (int k = s.tri_incidence.start[v]; k < s.tri_incidence.start[v + 1]; ++k)
+        sum += tri_force_[s.tri_incidence.slot[k]];
+    if (has_hinges)
+      for (int k = s.hinge_incidence.start[v]; k < s.hinge_incidence.start[v + 1]; ++k)
+        sum += hinge_force_[s.hinge_incidence.slot[k]];
     f[v] = sum;
   });
 }

@@ -30,6 +30,7 @@ class InternalForces {
   void gather(Vec3s& f) const;            // triangles and hinges
   void gather_triangles(Vec3s& f) const;
   void gather_hinges(Vec3s& f) const;
+  void gather_into(Vec3s& f, bool has_triangles, bool has_hinges) const;  // per-vertex sums in slot order
 
   const ClothSystem& system_;
   std::vector<Mat32> deformation_;            // per triangle, at the linearisation positions
