@@ -160,9 +160,6 @@ TEST(BendingForces, AreTheNegativeEnergyGradient) {
   c.material.shear_stiffness = 1e-9;
   const ClothSystem s = build_cloth_system({c});
   const Vec3s x = perturbed(s.rest, 0.02, 31);
-  InternalForces forces(s);
-  Vec3s f;
-  forces.elastic(x, f);
   // Bending energy ~1e-5 J: round-off of the quotient ~1e-21 / 1e-7 = 1e-14 N; forces ~1e-4 N.
   expect_negative_energy_gradient(s, x, 1e-7, 1e-9, 1e-6);
 }
