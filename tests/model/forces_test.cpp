@@ -154,6 +154,26 @@ TEST(InternalForces, DampingIsLinearSymmetricAndDissipative) {
   EXPECT_LT(a_fa, 0.0);                      // dissipative: power v . f_d < 0
 }
 
+TEST(InternalForces, DampingDiagonalMatchesTheOperator) {
+  const ClothSystem s = build_cloth_system({small_patch()});
+  const Vec3s x = perturbed(s.rest, 0.03, 41);
+  InternalForces forces(s);
+  Vec3s f, unit(s.vertex_count, Vec3::Zero()), fd;
+  forces.elastic(x, f);
+  std::vector<Mat3> diagonal;
+  forces.damping_diagonal(diagonal);
+  for (int v = 0; v < s.vertex_count; ++v) {
+    for (int d = 0; d < 3; ++d) {
+      unit[v] = Vec3::Unit(d);
+      forces.damping(unit, fd);
+      unit[v].setZero();
+      // Column d of D_vv is minus the force at v for a unit velocity of v along d: equal to round-off.
+      const Vec3 column = -fd[v];
+      EXPECT_LT((diagonal[v].col(d) - column).norm(), 1e-12 * (column.norm() + 1e-9)) << "vertex " << v;
+    }
+  }
+}
+
 TEST(BendingForces, AreTheNegativeEnergyGradient) {
   scene::Cloth c = small_patch();
   c.material.stretch_stiffness = 1e-9;  // isolate bending

@@ -6,6 +6,7 @@
 
 #include "weft/scene/load.hpp"
 #include "weft/sim/stepper.hpp"
+#include "weft/model/stability.hpp"
 #include "weft/sim/world.hpp"
 
 namespace weft::sim {
@@ -20,9 +21,11 @@ Vec3 centroid(const Vec3s& x) {
 }
 
 TEST(FreeFall, MatchesTheDiscreteClosedForm) {
-  // Leapfrog with constant acceleration is exact for any dt sequence: x_n = x0 + g t_n^2 / 2.
+  // Leapfrog with constant acceleration is exact for any dt sequence: x_n = x0 + g t_n^2 / 2. The step here
+  // is past the undamped limit 2 / omega (the implicit damping keeps it stable), where round-off in the
+  // membrane grows until the damping solve engages; a solve tolerance of 1e-12 keeps that at round-off.
   const scene::Scene s = scene_from(R"({
-    "frames": {"end": 25, "fps": 24}, "gravity": [0, -9.81, 0],
+    "frames": {"end": 25, "fps": 24}, "gravity": [0, -9.81, 0], "solver": {"cg_tolerance": 1e-12},
     "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [1, 1], "resolution": [8, 8]}},
                 "transform": {"translate": [0.3, 2, -0.1]}, "material": {"preset": "cotton"}}]})");
   World world(s);
@@ -38,6 +41,43 @@ TEST(FreeFall, MatchesTheDiscreteClosedForm) {
     EXPECT_NEAR((world.state().x[i] - expected).norm(), 0.0, 1e-9 + 1e-12 * expected.norm()) << "vertex " << i;
     EXPECT_NEAR(world.state().v[i].y(), -9.81 * t, 1e-9 + 1e-12 * 9.81 * t);
   }
+}
+
+TEST(Stability, StiffClothPastTheUndampedLimitStaysBounded) {
+  // 1e4 N/m (40x cotton) at the step the implicit Kelvin-Voigt damping allows (about 2 tau), far past the
+  // leapfrog limit 2 / omega: no rejection, no growth. A swinging 0.5 m sheet pinned at one edge, 1 s.
+  const scene::Scene s = scene_from(R"({
+    "frames": {"end": 25, "fps": 24}, "gravity": [0, -9.81, 0],
+    "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [0.5, 0.5], "resolution": [16, 16]}},
+                "transform": {"translate": [0, 1, 0]},
+                "material": {"preset": "cotton", "stretch_stiffness": 1e4, "shear_stiffness": 4e3},
+                "pins": [{"vertices": [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]}]}]})");
+  World world(s);
+  Stepper stepper(world);
+  model::InternalForces forces(world.system());
+  // Total energy: kinetic + gravitational + elastic, J. Damping and strain limiting only remove energy.
+  auto energy = [&] {
+    double e = forces.energy(world.state().x);
+    for (int i = 0; i < world.system().vertex_count; ++i)
+      e += world.system().mass[i] * (0.5 * world.state().v[i].squaredNorm() + 9.81 * world.state().x[i].y());
+    return e;
+  };
+  double mass = 0.0;
+  for (double m : world.system().mass) mass += m;
+  const double e0 = energy(), scale = mass * 9.81 * 0.5;  // the potential energy the swing can release
+  const double omega = model::stability_limits(world.system()).membrane_frequency;
+  ASSERT_GT(world.stable_dt(), 2.0 / omega);  // past the leapfrog limit of the undamped membrane
+  int rejections = 0;
+  double worst_gain = -1e300;
+  for (int f = 2; f <= 25; ++f) {
+    rejections += stepper.advance_to(s.frames.time_of(f), f).rejections;
+    worst_gain = std::max(worst_gain, energy() - e0);
+  }
+  EXPECT_EQ(rejections, 0);
+  // An unstable mode would grow without bound. The explicit elastic part has a bounded O(dt^2) energy error:
+  // measured, a peak of 1.3% of the releasable energy when the free edge whips at frame 9, then decay; 2%.
+  EXPECT_LT(worst_gain, 0.02 * scale);
+  EXPECT_LT(energy(), e0);  // net dissipation over the second
 }
 
 TEST(HangingStrip, SettlesToTheClosedFormExtension) {

@@ -1,6 +1,7 @@
 #include "weft/integrate/damped_solve.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <tbb/parallel_for.h>
 
@@ -8,79 +9,87 @@ namespace weft::integrate {
 namespace {
 
 // Fixed blocks, summed in block order: the same result whatever the number of threads.
-constexpr int kBlock = 1024;
+constexpr int kBlock = 512;
 
-template <class F>
-void for_each_vertex(int n, F&& body) {
-  tbb::parallel_for(tbb::blocked_range<int>(0, n, kBlock), [&](const tbb::blocked_range<int>& r) {
-    for (int i = r.begin(); i != r.end(); ++i) body(i);
-  });
-}
-
-double dot(const Vec3s& a, const Vec3s& b) {
-  const int n = int(a.size()), blocks = (n + kBlock - 1) / kBlock;
-  std::vector<double> partial(blocks, 0.0);
+// Runs body(i) for every vertex and returns the sums of the K values it returns, deterministically.
+template <int K, class F>
+std::array<double, K> for_each_vertex_sum(int n, F&& body) {
+  const int blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::array<double, K>> partial(blocks);
   tbb::parallel_for(0, blocks, [&](int k) {
-    double sum = 0.0;
-    for (int i = k * kBlock; i < std::min(n, (k + 1) * kBlock); ++i) sum += a[i].dot(b[i]);
+    std::array<double, K> sum{};
+    for (int i = k * kBlock; i < std::min(n, (k + 1) * kBlock); ++i) {
+      const std::array<double, K> value = body(i);
+      for (int j = 0; j < K; ++j) sum[j] += value[j];
+    }
     partial[k] = sum;
   });
-  double sum = 0.0;
-  for (double p : partial) sum += p;
-  return sum;
+  std::array<double, K> total{};
+  for (const auto& p : partial)
+    for (int j = 0; j < K; ++j) total[j] += p[j];
+  return total;
 }
 
 }  // namespace
 
 SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces& forces, double h,
-                             const Vec3s& v_in, const Vec3s& f_elastic, const Vec3& gravity,
-                             const Vec3s& pinned_velocity, double tolerance, int max_iterations, Vec3s& v_out) {
+                             const Vec3s& v_in, const Vec3s& f_explicit, const Vec3& gravity,
+                             const Vec3s& pinned_velocity, double tolerance, int max_iterations,
+                             SolveWorkspace& w, Vec3s& warm_start, Vec3s& v_out) {
   const int n = s.vertex_count;
   SolveReport report;
-  Vec3s b(n), r(n), z(n), p(n), q(n), damp;
-  // Start from the explicit update: exact when damping is zero.
-  v_out.resize(n);
-  for (int i = 0; i < n; ++i) {
-    b[i] = s.mass[i] * v_in[i] + h * (f_elastic[i] + s.mass[i] * gravity);
-    v_out[i] = s.is_pinned[i] ? pinned_velocity[i] : Vec3(b[i] / s.mass[i]);
-  }
-  auto apply = [&](const Vec3s& x, Vec3s& out) {  // out = (M + h D) x on free rows, 0 on pinned rows
-    forces.damping(x, damp);
-    for_each_vertex(n, [&](int i) { out[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(s.mass[i] * x[i] - h * damp[i]); });
-  };
-  apply(v_out, q);
-  double b_norm = 0.0;
-  for (int i = 0; i < n; ++i) {
-    r[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(b[i] - q[i]);
-    if (!s.is_pinned[i]) b_norm += b[i].squaredNorm() / s.mass[i];
-  }
-  b_norm = std::sqrt(b_norm);
-  auto precondition = [&](const Vec3s& in, Vec3s& out) {  // Jacobi on the mass, the dominant diagonal
-    for_each_vertex(n, [&](int i) { out[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(in[i] / s.mass[i]); });
-  };
-  precondition(r, z);
-  p = z;
-  double rz = dot(r, z);
-  const double target = tolerance * b_norm;
-  report.relative_residual = b_norm > 0.0 ? std::sqrt(std::max(rz, 0.0)) / b_norm : 0.0;
+  for (Vec3s* v : {&w.b, &w.r, &w.z, &w.p, &w.q, &v_out}) v->resize(n);
+  const bool is_warm = int(warm_start.size()) == n;
+  // Start from the explicit update (exact when damping is zero) plus the last solve's damping correction.
+  tbb::parallel_for(0, n, [&](int i) {
+    w.b[i] = s.mass[i] * v_in[i] + h * (f_explicit[i] + s.mass[i] * gravity);
+    v_out[i] = s.is_pinned[i] ? pinned_velocity[i]
+                              : Vec3(w.b[i] / s.mass[i] + (is_warm ? warm_start[i] : Vec3::Zero()));
+  });
+  // Block Jacobi: the 3x3 diagonal blocks of M + h D, inverted once per solve.
+  forces.damping_diagonal(w.diagonal);
+  w.inverse.resize(n);
+  tbb::parallel_for(0, n, [&](int i) {
+    w.inverse[i] = s.is_pinned[i] ? Mat3::Zero() : Mat3((s.mass[i] * Mat3::Identity() + h * w.diagonal[i]).inverse());
+  });
+  // Residual of the start, r = b - (M + h D) v on free rows.
+  forces.damping(v_out, w.damp);
+  const auto [rz_start, b_sq] = for_each_vertex_sum<2>(n, [&](int i) -> std::array<double, 2> {
+    if (s.is_pinned[i]) {
+      w.r[i] = w.z[i] = w.p[i] = Vec3::Zero();
+      return {0.0, 0.0};
+    }
+    w.r[i] = w.b[i] - (s.mass[i] * v_out[i] - h * w.damp[i]);
+    w.z[i] = w.p[i] = w.inverse[i] * w.r[i];
+    return {w.r[i].dot(w.z[i]), w.b[i].dot(w.inverse[i] * w.b[i])};
+  });
+  double rz = rz_start;
+  const double target = tolerance * std::sqrt(b_sq);
   while (std::sqrt(std::max(rz, 0.0)) > target && report.iterations < max_iterations) {
-    apply(p, q);
-    const double pq = dot(p, q);
+    forces.damping(w.p, w.damp);
+    const double pq = for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> {
+      w.q[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(s.mass[i] * w.p[i] - h * w.damp[i]);
+      return {w.p[i].dot(w.q[i])};
+    })[0];
     if (!(pq > 0.0)) break;  // a non-positive curvature: D lost definiteness (degenerate elements)
     const double alpha = rz / pq;
-    for_each_vertex(n, [&](int i) {
-      v_out[i] += alpha * p[i];
-      r[i] -= alpha * q[i];
-    });
-    precondition(r, z);
-    const double rz_next = dot(r, z);
+    const double rz_next = for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> {
+      v_out[i] += alpha * w.p[i];
+      w.r[i] -= alpha * w.q[i];
+      w.z[i] = w.inverse[i] * w.r[i];
+      return {w.r[i].dot(w.z[i])};
+    })[0];
     const double beta = rz_next / rz;
     rz = rz_next;
-    for_each_vertex(n, [&](int i) { p[i] = z[i] + beta * p[i]; });
+    tbb::parallel_for(0, n, [&](int i) { w.p[i] = w.z[i] + beta * w.p[i]; });
     ++report.iterations;
   }
-  report.relative_residual = b_norm > 0.0 ? std::sqrt(std::max(rz, 0.0)) / b_norm : 0.0;
-  report.is_converged = std::sqrt(std::max(rz, 0.0)) <= target || b_norm == 0.0;
+  report.relative_residual = b_sq > 0.0 ? std::sqrt(std::max(rz, 0.0) / b_sq) : 0.0;
+  report.is_converged = std::sqrt(std::max(rz, 0.0)) <= target || b_sq == 0.0;
+  warm_start.resize(n);
+  tbb::parallel_for(0, n, [&](int i) {
+    warm_start[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(v_out[i] - w.b[i] / s.mass[i]);
+  });
   return report;
 }
 

@@ -12,11 +12,22 @@ struct SolveReport {
   bool is_converged = false;
 };
 
-/// Solves (M + h D(x)) v_out = M v_in + h (f_elastic + M g) for v_out (m/s), where D is the damping
+/// Vectors a solve needs, kept between solves so a step allocates nothing.
+struct SolveWorkspace {
+  Vec3s b, r, z, p, q, damp;
+  std::vector<Mat3> diagonal, inverse;  ///< D's diagonal blocks; (m I + h D_ii)^-1, the preconditioner
+};
+
+/// Solves (M + h D(x)) v_out = M v_in + h (f_explicit + M g) for v_out (m/s), where D is the damping
 /// operator linearised by the last `forces.elastic(x, ...)` call and h is the half step (s).
 /// Pinned vertices take `pinned_velocity` (their rows are held, as constraints of the solve).
+/// `warm_start` is the damping correction v_out - (explicit update) of the previous solve (empty: none);
+/// consecutive half steps share D, so it is a good first guess. On return it holds this solve's correction.
+/// Preconditioned with the inverse diagonal blocks of M + h D (block Jacobi). Converged when the residual, in
+/// the norm of the preconditioner, is at most `tolerance` times the right-hand side.
 SolveReport damped_half_step(const model::ClothSystem& system, model::InternalForces& forces, double h,
-                             const Vec3s& v_in, const Vec3s& f_elastic, const Vec3& gravity,
-                             const Vec3s& pinned_velocity, double tolerance, int max_iterations, Vec3s& v_out);
+                             const Vec3s& v_in, const Vec3s& f_explicit, const Vec3& gravity,
+                             const Vec3s& pinned_velocity, double tolerance, int max_iterations,
+                             SolveWorkspace& work, Vec3s& warm_start, Vec3s& v_out);
 
 }  // namespace weft::integrate

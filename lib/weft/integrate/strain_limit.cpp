@@ -1,7 +1,9 @@
 #include "weft/integrate/strain_limit.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <tbb/parallel_for.h>
 
 namespace weft::integrate {
 
@@ -18,30 +20,39 @@ Vec3 outside(const Vec3& dv, const Vec3s& contact_normal, int vertex) {
 }  // namespace
 
 StrainReport limit_strain(const model::ClothSystem& s, const Vec3s& x, double dt, double limit, int max_sweeps,
-                          const Vec3s& contact_normal, Vec3s& v) {
+                          const Vec3s& contact_normal, std::vector<char>& touched, Vec3s& v) {
+  touched.resize(x.size(), 0);
   StrainReport report;
   // Aim slightly inside the limit so round-off in x + dt v cannot leave an edge just over it.
   const double hi = 1.0 + limit * (1.0 - 1e-6), lo = 1.0 - limit * (1.0 - 1e-6);
-  const double hi_check = 1.0 + limit, lo_check = 1.0 - limit;
+  const double hi_sq = (1.0 + limit) * (1.0 + limit), lo_sq = (1.0 - limit) * (1.0 - limit);
   for (; report.sweeps < max_sweeps; ++report.sweeps) {
-    bool is_clean = true;
-    for (const model::Edge& e : s.edges) {
-      const double wa = s.is_pinned[e.a] ? 0.0 : 1.0 / s.mass[e.a];
-      const double wb = s.is_pinned[e.b] ? 0.0 : 1.0 / s.mass[e.b];
-      if (wa + wb == 0.0) continue;
-      const Vec3 d = (x[e.b] + dt * v[e.b]) - (x[e.a] + dt * v[e.a]);
-      const double len = d.norm();
-      const double ratio = len / e.rest_length;
-      if (ratio <= hi_check && ratio >= lo_check) continue;
-      if (len == 0.0) continue;  // no direction to correct along; the other edges of the vertex will
-      is_clean = false;
-      ++report.corrected_edges;
-      const double target = std::clamp(ratio, lo, hi) * e.rest_length;
-      const Vec3 dv = (len - target) / dt / (wa + wb) * (d / len);  // momentum change along the edge
-      v[e.a] += outside(wa * dv, contact_normal, e.a);
-      v[e.b] += outside(-wb * dv, contact_normal, e.b);
+    std::atomic<int> corrected{0};
+    // Gauss-Seidel over colours, in parallel within one (its edges share no vertex).
+    for (const std::vector<int>& colour : s.edge_colors) {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, colour.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+        int local = 0;
+        for (size_t k = r.begin(); k != r.end(); ++k) {
+          const model::Edge& e = s.edges[colour[k]];
+          const Vec3 d = (x[e.b] + dt * v[e.b]) - (x[e.a] + dt * v[e.a]);
+          const double len_sq = d.squaredNorm(), rest_sq = e.rest_length * e.rest_length;
+          if (len_sq <= hi_sq * rest_sq && len_sq >= lo_sq * rest_sq) continue;
+          const double wa = s.is_pinned[e.a] ? 0.0 : 1.0 / s.mass[e.a];
+          const double wb = s.is_pinned[e.b] ? 0.0 : 1.0 / s.mass[e.b];
+          const double len = std::sqrt(len_sq);
+          if (wa + wb == 0.0 || len == 0.0) continue;  // nothing can move, or no direction to move along
+          ++local;
+          const double target = std::clamp(len / e.rest_length, lo, hi) * e.rest_length;
+          const Vec3 dv = (len - target) / dt / (wa + wb) * (d / len);  // momentum change along the edge
+          v[e.a] += outside(wa * dv, contact_normal, e.a);
+          v[e.b] += outside(-wb * dv, contact_normal, e.b);
+          touched[e.a] = touched[e.b] = 1;
+        }
+        corrected += local;
+      });
     }
-    if (is_clean) break;
+    report.corrected_edges += corrected.load();
+    if (corrected.load() == 0) break;
   }
   return report;
 }

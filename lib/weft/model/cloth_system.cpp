@@ -137,6 +137,21 @@ ClothSystem build_cloth_system(const std::vector<scene::Cloth>& cloths) {
     i = j;
   }
 
+  // Greedy colouring in edge order: edges of one colour touch distinct vertices, so strain limiting can
+  // correct them in parallel with a result that does not depend on the number of threads.
+  std::vector<std::vector<int>> colours_of_vertex(s.vertex_count);
+  for (int e = 0; e < int(s.edges.size()); ++e) {
+    const auto& ca = colours_of_vertex[s.edges[e].a];
+    const auto& cb = colours_of_vertex[s.edges[e].b];
+    int colour = 0;
+    while (std::find(ca.begin(), ca.end(), colour) != ca.end() || std::find(cb.begin(), cb.end(), colour) != cb.end())
+      ++colour;
+    if (colour == int(s.edge_colors.size())) s.edge_colors.emplace_back();
+    s.edge_colors[colour].push_back(e);
+    colours_of_vertex[s.edges[e].a].push_back(colour);
+    colours_of_vertex[s.edges[e].b].push_back(colour);
+  }
+
   std::vector<int> tri_vertices, hinge_vertices;
   for (const Tri& t : s.triangles) tri_vertices.insert(tri_vertices.end(), t.begin(), t.end());
   for (const Hinge& h : s.hinges) hinge_vertices.insert(hinge_vertices.end(), h.v.begin(), h.v.end());

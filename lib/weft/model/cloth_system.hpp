@@ -53,6 +53,7 @@ struct ClothSystem {
   std::vector<TriangleRest> tri_rest;
   std::vector<Hinge> hinges;
   std::vector<Edge> edges;
+  std::vector<std::vector<int>> edge_colors;  ///< edges grouped so no two in a group share a vertex
   std::vector<ClothRange> cloths;
   Incidence tri_incidence;            ///< corners of triangles
   Incidence hinge_incidence;          ///< corners of hinges

@@ -22,10 +22,12 @@ InternalForces::InternalForces(const ClothSystem& system)
       deformation_(system.triangles.size()),
       modes_(system.hinges.size()),
       tri_force_(3 * system.triangles.size()),
-      hinge_force_(4 * system.hinges.size()) {}
+      hinge_force_(4 * system.hinges.size()),
+      damping_matrix_(system) {}
 
 void InternalForces::elastic(const Vec3s& x, Vec3s& f) {
   const ClothSystem& s = system_;
+  is_assembled_ = false;
   parallel_over(s.triangles.size(), [&](size_t i) {
     const Tri& t = s.triangles[i];
     deformation_[i] = membrane_forces(s.tri_rest[i], x[t[0]], x[t[1]], x[t[2]], &tri_force_[3 * i]);
@@ -41,12 +43,10 @@ void InternalForces::elastic(const Vec3s& x, Vec3s& f) {
 }
 
 void InternalForces::damping(const Vec3s& v, Vec3s& f) {
-  const ClothSystem& s = system_;
-  parallel_over(s.triangles.size(), [&](size_t i) {
-    const Tri& t = s.triangles[i];
-    membrane_damping_forces(s.tri_rest[i], deformation_[i], v[t[0]], v[t[1]], v[t[2]], &tri_force_[3 * i]);
-  });
-  gather_triangles(f);
+  if (!is_assembled_) damping_matrix_.assemble(deformation_);
+  is_assembled_ = true;
+  damping_matrix_.multiply(v, f);
+  for (Vec3& x : f) x = -x;
 }
 
 void InternalForces::bending_damping(const Vec3s& v, Vec3s& f) {
@@ -81,6 +81,13 @@ void InternalForces::gather_into(Vec3s& f, bool has_triangles, bool has_hinges) 
         sum += hinge_force_[s.hinge_incidence.slot[k]];
     f[v] = sum;
   });
+}
+
+void InternalForces::damping_diagonal(std::vector<Mat3>& diagonal) {
+  if (!is_assembled_) damping_matrix_.assemble(deformation_);
+  is_assembled_ = true;
+  diagonal.resize(system_.vertex_count);
+  for (int i = 0; i < system_.vertex_count; ++i) diagonal[i] = damping_matrix_.diagonal(i);
 }
 
 double InternalForces::energy(const Vec3s& x) const {

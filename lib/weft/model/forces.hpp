@@ -7,6 +7,7 @@
 
 #include "weft/model/bending.hpp"
 #include "weft/model/cloth_system.hpp"
+#include "weft/model/damping_matrix.hpp"
 
 namespace weft::model {
 
@@ -23,6 +24,8 @@ class InternalForces {
   /// stiffness is ~1e-5 of the mass term for fabrics, so the step treats it explicitly, within the stability
   /// bound of max_bending_damping_rate().
   void bending_damping(const Vec3s& v, Vec3s& f);
+  /// Per vertex, the diagonal 3x3 block of the membrane damping matrix D at the last elastic() positions.
+  void damping_diagonal(std::vector<Mat3>& diagonal);
   /// Total elastic energy at x, J (membrane + bending), for tests and diagnostics.
   double energy(const Vec3s& x) const;
 
@@ -37,6 +40,8 @@ class InternalForces {
   std::vector<HingeModes> modes_;             // per hinge, at the linearisation positions
   Vec3s tri_force_;    // 3 per triangle, indexed by incidence slot
   Vec3s hinge_force_;  // 4 per hinge, indexed by incidence slot
+  DampingMatrix damping_matrix_;  // assembled on first use after elastic()
+  bool is_assembled_ = false;
 };
 
 }  // namespace weft::model

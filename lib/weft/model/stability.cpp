@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace weft::model {
 
@@ -48,6 +49,34 @@ double max_elastic_frequency(const ClothSystem& s, InternalForces& forces) {
   }
   forces.elastic(s.rest, f_plus);  // leave the damping operator linearised at rest
   return std::sqrt(std::max(lambda, 0.0));
+}
+
+StabilityLimits stability_limits(const ClothSystem& s) {
+  StabilityLimits limits;
+  ClothSystem membrane = s, bending = s;
+  limits.damping_time = std::numeric_limits<double>::infinity();
+  for (Hinge& h : membrane.hinges) h.stiffness = 0.0;
+  for (TriangleRest& t : bending.tri_rest) {
+    limits.damping_time = std::min(limits.damping_time, t.damping);
+    t.k_stretch = t.k_shear = 0.0;
+  }
+  if (s.tri_rest.empty()) limits.damping_time = 0.0;
+  InternalForces membrane_forces(membrane), bending_forces(bending);
+  limits.membrane_frequency = max_elastic_frequency(membrane, membrane_forces);
+  limits.bending_frequency = max_elastic_frequency(bending, bending_forces);
+  limits.bending_damping_rate = max_bending_damping_rate(s);
+  return limits;
+}
+
+double stable_timestep(const StabilityLimits& l, double cfl, double strain) {
+  const double w_mat2 = l.membrane_frequency * l.membrane_frequency * (1.0 + 2.0 * strain);
+  const double w_geo2 = l.membrane_frequency * l.membrane_frequency * strain;
+  const double w_bend2 = l.bending_frequency * l.bending_frequency;
+  const double a = 0.25 * (w_mat2 + w_geo2 + w_bend2), b = 0.5 * l.damping_time * w_mat2;
+  double dt = std::numeric_limits<double>::infinity();
+  if (a > 0.0) dt = (b + std::sqrt(b * b + 4.0 * a * cfl * cfl)) / (2.0 * a);
+  if (l.bending_damping_rate > 0.0) dt = std::min(dt, cfl * 2.0 / l.bending_damping_rate);
+  return dt;
 }
 
 double max_bending_damping_rate(const ClothSystem& s) {

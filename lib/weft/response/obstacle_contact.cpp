@@ -12,6 +12,7 @@ void ContactMemory::reset(int vertices, size_t obstacles) {
   target.assign(size_t(vertices) * obstacles, std::numeric_limits<double>::quiet_NaN());
   push.assign(vertices, Vec3::Zero());
   normal.assign(vertices, Vec3::Zero());
+  is_inside.assign(vertices, 0);
 }
 
 double forecast_distance(double phi, double offset, double tau) {
@@ -22,13 +23,13 @@ double forecast_distance(double phi, double offset, double tau) {
 
 ContactReport respond_to_obstacles(const model::ClothSystem& s, const obstacle::Obstacles& obstacles,
                                    const std::vector<ContactSettings>& settings, const Vec3s& x, double t1,
-                                   double dt, ContactMemory& memory, Vec3s& v) {
+                                   double dt, const std::vector<char>& only, ContactMemory& memory, Vec3s& v) {
   const size_t n_obstacles = obstacles.size();
-  std::atomic<int> contacts{0}, unresolved{0};
+  std::atomic<int> contacts{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, s.vertex_count, 256), [&](const tbb::blocked_range<int>& r) {
-    int local_contacts = 0, local_unresolved = 0;
+    int local_contacts = 0;
     for (int i = r.begin(); i != r.end(); ++i) {
-      if (s.is_pinned[i]) continue;
+      if (s.is_pinned[i] || (!only.empty() && !only[i])) continue;
       bool is_touched = false;
       for (size_t k = 0; k < obstacles.size(); ++k) {
         const double offset = s.thickness[i];
@@ -60,17 +61,21 @@ ContactReport respond_to_obstacles(const model::ClothSystem& s, const obstacle::
       }
       if (!is_touched) continue;
       // A later obstacle may have pushed the point back into an earlier one.
+      memory.is_inside[i] = 0;
       for (const auto& o : obstacles) {
         if (o->sample(x[i] + dt * v[i], t1).phi < 0.0) {
-          ++local_unresolved;
+          memory.is_inside[i] = 1;
           break;
         }
       }
     }
     contacts += local_contacts;
-    unresolved += local_unresolved;
   });
-  return {contacts.load(), unresolved.load()};
+  return {contacts.load()};
+}
+
+int unresolved_contacts(const ContactMemory& memory) {
+  return int(std::count(memory.is_inside.begin(), memory.is_inside.end(), 1));
 }
 
 }  // namespace weft::response

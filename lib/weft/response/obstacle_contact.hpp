@@ -15,9 +15,10 @@ struct ContactSettings {
 };
 
 struct ContactReport {
-  int contacts = 0;             ///< vertex-obstacle pairs whose velocity was changed
-  int unresolved = 0;           ///< free vertices still predicted inside an obstacle afterwards
+  int contacts = 0;             ///< vertex-obstacle pairs whose velocity was changed in this pass
 };
+
+
 
 /// The monotone forecasting map (Bridson et al. 2003): phi in (-inf, tau] goes to [offset, tau],
 /// m(phi) = offset + (tau - offset) exp((phi - tau) / (tau - offset)); m(tau) = tau with slope 1, so
@@ -37,16 +38,21 @@ struct ContactMemory {
   /// Per vertex, the outward normal of its latest contact in this step (zero when none), so that strain
   /// limiting does not pull contact points back into the obstacle.
   Vec3s normal;
+  /// Per vertex, whether it was still predicted inside an obstacle after its latest pass.
+  std::vector<char> is_inside;
   /// Clears the memory for a step of `vertices` vertices and `obstacles` obstacles.
   void reset(int vertices, size_t obstacles);
 };
 
+/// Free vertices predicted inside an obstacle after the step's passes so far.
+int unresolved_contacts(const ContactMemory& memory);
+
 /// Changes velocities v (m/s) of the free vertices so that x + dt v ends outside every obstacle at time t1
 /// by the cloth thickness. Friction acts on the inelastic part of the normal velocity change, the part that
 /// ends the approach. `memory` (reset at the start of a step) is shared by the step's passes. Vertices are
-/// independent, so this runs in parallel.
+/// independent, so this runs in parallel. With `only` non-empty, just the vertices it flags are visited.
 ContactReport respond_to_obstacles(const model::ClothSystem& system, const obstacle::Obstacles& obstacles,
                                    const std::vector<ContactSettings>& settings, const Vec3s& x, double t1,
-                                   double dt, ContactMemory& memory, Vec3s& v);
+                                   double dt, const std::vector<char>& only, ContactMemory& memory, Vec3s& v);
 
 }  // namespace weft::response

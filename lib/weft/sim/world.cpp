@@ -4,6 +4,10 @@
 #include <limits>
 
 #include "weft/core/error.hpp"
+#include <chrono>
+#include <cstdio>
+struct Prof { double t[8] = {0}; ~Prof() { std::fprintf(stderr, "PROF solve1 %.3f respond %.3f advance %.3f elastic %.3f solve2 %.3f checks %.3f\n", t[0], t[1], t[2], t[3], t[4], t[5]); } } g_prof;
+static double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 #include "weft/integrate/damped_solve.hpp"
 #include "weft/integrate/strain_limit.hpp"
 #include "weft/model/stability.hpp"
@@ -60,12 +64,9 @@ World::World(const scene::Scene& scene)
   for (const PinTrack& p : pins_)
     for (int v : p.vertices) state_.v[v] = p.motion.velocity(state_.x[v], 0.0);
 
-  // Stability of the explicit elastic part: dt < 2 / omega_max for leapfrog. Tension stiffens the
-  // membrane (tangent stiffness ~ 1 + 3 strain for Green strain), so allow for the strain limit.
-  const double omega = model::max_elastic_frequency(system_, forces_) * std::sqrt(1.0 + 3.0 * solver_.strain_limit);
-  stable_dt_ = omega > 0.0 ? solver_.cfl * 2.0 / omega : solver_.dt_max;
-  const double bending_rate = model::max_bending_damping_rate(system_);
-  if (bending_rate > 0.0) stable_dt_ = std::min(stable_dt_, solver_.cfl * 2.0 / bending_rate);
+  // Stability of the explicit elastic part with implicit Kelvin-Voigt damping (model/stability.hpp).
+  stable_dt_ = std::min(solver_.dt_max,
+                        model::stable_timestep(model::stability_limits(system_), solver_.cfl, solver_.strain_limit));
   max_step_displacement_ =
       solver_.max_step_displacement > 0.0 ? solver_.max_step_displacement : 0.5 * system_.shortest_edge;
   forces_.elastic(state_.x, f_elastic_);
@@ -82,9 +83,9 @@ void World::pin_velocities(double t0, double t1, Vec3s& v_half, Vec3s& v_end) co
   }
 }
 
-response::ContactReport World::respond(double t1, double dt, Vec3s& v) {
+response::ContactReport World::respond(double t1, double dt, const std::vector<char>& only, Vec3s& v) {
   if (obstacles_.empty()) return {};
-  return response::respond_to_obstacles(system_, obstacles_, contact_, state_.x, t1, dt, contact_memory_, v);
+  return response::respond_to_obstacles(system_, obstacles_, contact_, state_.x, t1, dt, only, contact_memory_, v);
 }
 
 Vec3s World::explicit_forces(const Vec3s& v) {
@@ -97,6 +98,7 @@ Vec3s World::explicit_forces(const Vec3s& v) {
 StepReport World::step(double t1) {
   StepReport report;
   const State start = state_;
+  const Vec3s warm_start_at_start = warm_start_;
   const double dt = t1 - state_.t, h = 0.5 * dt;
   const int n = system_.vertex_count;
   Vec3s pin_half(n, Vec3::Zero()), pin_end(n, Vec3::Zero()), v_half, v_end;
@@ -104,39 +106,48 @@ StepReport World::step(double t1) {
 
   // Predict: elastic forces and bending damping at x_n explicitly, membrane damping implicitly
   // (Bridson et al. 2003, Sec. 4, step 1).
+  double T0 = now_s();
   Vec3s f_explicit = explicit_forces(state_.v);
   const integrate::SolveReport first = integrate::damped_half_step(
-      system_, forces_, h, state_.v, f_explicit, gravity_, pin_half, solver_.cg_tolerance, solver_.cg_max_iterations, v_half);
+      system_, forces_, h, state_.v, f_explicit, gravity_, pin_half, solver_.cg_tolerance, solver_.cg_max_iterations, solve_work_, warm_start_, v_half);
   // Respond: obstacle contacts with interface forecasting, and strain limiting, alternated until neither
   // changes the other's result; the last word is non-penetration (step 2).
+  double T1 = now_s(); g_prof.t[0] += T1 - T0;
   response::ContactReport contact;
   contact_memory_.reset(n, obstacles_.size());
+  std::vector<char> everyone, touched;  // after the first round only what strain limiting moved
   for (int round = 0; round < kRespondRounds; ++round) {
-    contact = respond(t1, dt, v_half);
+    contact = respond(t1, dt, round == 0 ? everyone : touched, v_half);
+    touched.assign(n, 0);
     const integrate::StrainReport strain =
         integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations,
-                                contact_memory_.normal, v_half);
+                                contact_memory_.normal, touched, v_half);
     if (strain.corrected_edges == 0) break;
-    if (round + 1 == kRespondRounds) contact = respond(t1, dt, v_half);
+    if (round + 1 == kRespondRounds) contact = respond(t1, dt, touched, v_half);
   }
   report.contacts = contact.contacts;
+  const int unresolved = obstacles_.empty() ? 0 : response::unresolved_contacts(contact_memory_);
+  double T2 = now_s(); g_prof.t[1] += T2 - T1;
   // Advance positions (step 3).
   for (int i = 0; i < n; ++i) state_.x[i] += dt * v_half[i];
   if (!obstacles_.empty())
     for (int i = 0; i < n; ++i) v_half[i] -= contact_memory_.push[i];  // position correction is not velocity
   state_.t = t1;
   // Correct: elastic forces at x_{n+1}, damping implicit again (step 4).
+  double T3 = now_s(); g_prof.t[2] += T3 - T2;
   forces_.elastic(state_.x, f_elastic_);
+  double T4 = now_s(); g_prof.t[3] += T4 - T3;
   f_explicit = explicit_forces(v_half);
   const integrate::SolveReport second = integrate::damped_half_step(
-      system_, forces_, h, v_half, f_explicit, gravity_, pin_end, solver_.cg_tolerance, solver_.cg_max_iterations, v_end);
+      system_, forces_, h, v_half, f_explicit, gravity_, pin_end, solver_.cg_tolerance, solver_.cg_max_iterations, solve_work_, warm_start_, v_end);
+  double T5 = now_s(); g_prof.t[4] += T5 - T4;
   state_.v = std::move(v_end);
   report.cg_iterations = first.iterations + second.iterations;
   report.max_strain = integrate::max_edge_strain(system_, state_.x);
 
-  if (contact.unresolved > 0) {
+  if (unresolved > 0) {
     report.failed_stage = "obstacle contact";
-    report.detail = std::to_string(contact.unresolved) + " vertices still inside an obstacle";
+    report.detail = std::to_string(unresolved) + " vertices still inside an obstacle";
   }
   if (report.failed_stage.empty() && !(is_finite(state_.x) && is_finite(state_.v))) {
     report.failed_stage = "nan";
@@ -153,8 +164,10 @@ StepReport World::step(double t1) {
     report.detail = "max strain " + std::to_string(report.max_strain) + " over the limit " +
                     std::to_string(solver_.strain_limit);
   }
+  g_prof.t[5] += now_s() - T5;
   if (!report.failed_stage.empty()) {
     state_ = start;
+    warm_start_ = warm_start_at_start;
     forces_.elastic(state_.x, f_elastic_);
     return report;
   }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "weft/integrate/damped_solve.hpp"
 #include "weft/model/cloth_system.hpp"
 #include "weft/model/forces.hpp"
 #include "weft/obstacle/obstacle.hpp"
@@ -55,7 +56,7 @@ class World {
 
  private:
   void pin_velocities(double t0, double t1, Vec3s& v_half, Vec3s& v_end) const;
-  response::ContactReport respond(double t1, double dt, Vec3s& v);
+  response::ContactReport respond(double t1, double dt, const std::vector<char>& only, Vec3s& v);
   Vec3s explicit_forces(const Vec3s& v);  // elastic at state_.x plus bending damping at v
 
   model::ClothSystem system_;
@@ -67,6 +68,8 @@ class World {
   scene::Solver solver_;
   Vec3 gravity_;
   State state_;
+  integrate::SolveWorkspace solve_work_;
+  Vec3s warm_start_;  ///< damping correction of the last solve, the next solve's first guess
   Vec3s f_elastic_;  ///< elastic forces at state_.x (the damping operator is linearised there too)
   double stable_dt_ = 0.0;
   double max_step_displacement_ = 0.0;
