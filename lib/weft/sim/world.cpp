@@ -4,10 +4,7 @@
 #include <limits>
 
 #include "weft/core/error.hpp"
-#include <chrono>
-#include <cstdio>
-struct Prof { double t[8] = {0}; ~Prof() { std::fprintf(stderr, "PROF solve1 %.3f respond %.3f advance %.3f elastic %.3f solve2 %.3f checks %.3f\n", t[0], t[1], t[2], t[3], t[4], t[5]); } } g_prof;
-static double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
 #include "weft/integrate/damped_solve.hpp"
 #include "weft/integrate/strain_limit.hpp"
 #include "weft/model/stability.hpp"
@@ -106,13 +103,11 @@ StepReport World::step(double t1) {
 
   // Predict: elastic forces and bending damping at x_n explicitly, membrane damping implicitly
   // (Bridson et al. 2003, Sec. 4, step 1).
-  double T0 = now_s();
   Vec3s f_explicit = explicit_forces(state_.v);
   const integrate::SolveReport first = integrate::damped_half_step(
       system_, forces_, h, state_.v, f_explicit, gravity_, pin_half, solver_.cg_tolerance, solver_.cg_max_iterations, solve_work_, warm_start_, v_half);
   // Respond: obstacle contacts with interface forecasting, and strain limiting, alternated until neither
   // changes the other's result; the last word is non-penetration (step 2).
-  double T1 = now_s(); g_prof.t[0] += T1 - T0;
   response::ContactReport contact;
   contact_memory_.reset(n, obstacles_.size());
   std::vector<char> everyone, touched;  // after the first round only what strain limiting moved
@@ -127,20 +122,16 @@ StepReport World::step(double t1) {
   }
   report.contacts = contact.contacts;
   const int unresolved = obstacles_.empty() ? 0 : response::unresolved_contacts(contact_memory_);
-  double T2 = now_s(); g_prof.t[1] += T2 - T1;
   // Advance positions (step 3).
   for (int i = 0; i < n; ++i) state_.x[i] += dt * v_half[i];
   if (!obstacles_.empty())
     for (int i = 0; i < n; ++i) v_half[i] -= contact_memory_.push[i];  // position correction is not velocity
   state_.t = t1;
   // Correct: elastic forces at x_{n+1}, damping implicit again (step 4).
-  double T3 = now_s(); g_prof.t[2] += T3 - T2;
   forces_.elastic(state_.x, f_elastic_);
-  double T4 = now_s(); g_prof.t[3] += T4 - T3;
   f_explicit = explicit_forces(v_half);
   const integrate::SolveReport second = integrate::damped_half_step(
       system_, forces_, h, v_half, f_explicit, gravity_, pin_end, solver_.cg_tolerance, solver_.cg_max_iterations, solve_work_, warm_start_, v_end);
-  double T5 = now_s(); g_prof.t[4] += T5 - T4;
   state_.v = std::move(v_end);
   report.cg_iterations = first.iterations + second.iterations;
   report.max_strain = integrate::max_edge_strain(system_, state_.x);
@@ -164,7 +155,6 @@ StepReport World::step(double t1) {
     report.detail = "max strain " + std::to_string(report.max_strain) + " over the limit " +
                     std::to_string(solver_.strain_limit);
   }
-  g_prof.t[5] += now_s() - T5;
   if (!report.failed_stage.empty()) {
     state_ = start;
     warm_start_ = warm_start_at_start;
