@@ -47,28 +47,26 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
                               : Vec3(w.b[i] / s.mass[i] + (is_warm ? warm_start[i] : Vec3::Zero()));
   });
   // Block Jacobi: the 3x3 diagonal blocks of M + h D, inverted once per solve.
-  forces.damping_diagonal(w.diagonal);
+  const model::DampingMatrix& d = forces.damping_matrix();
   w.inverse.resize(n);
   tbb::parallel_for(0, n, [&](int i) {
-    w.inverse[i] = s.is_pinned[i] ? Mat3::Zero() : Mat3((s.mass[i] * Mat3::Identity() + h * w.diagonal[i]).inverse());
+    w.inverse[i] = s.is_pinned[i] ? Mat3::Zero() : Mat3((s.mass[i] * Mat3::Identity() + h * d.diagonal(i)).inverse());
   });
   // Residual of the start, r = b - (M + h D) v on free rows.
-  forces.damping(v_out, w.damp);
   const auto [rz_start, b_sq] = for_each_vertex_sum<2>(n, [&](int i) -> std::array<double, 2> {
     if (s.is_pinned[i]) {
       w.r[i] = w.z[i] = w.p[i] = Vec3::Zero();
       return {0.0, 0.0};
     }
-    w.r[i] = w.b[i] - (s.mass[i] * v_out[i] - h * w.damp[i]);
+    w.r[i] = w.b[i] - (s.mass[i] * v_out[i] + h * d.row_times(i, v_out));
     w.z[i] = w.p[i] = w.inverse[i] * w.r[i];
     return {w.r[i].dot(w.z[i]), w.b[i].dot(w.inverse[i] * w.b[i])};
   });
   double rz = rz_start;
   const double target = tolerance * std::sqrt(b_sq);
   while (std::sqrt(std::max(rz, 0.0)) > target && report.iterations < max_iterations) {
-    forces.damping(w.p, w.damp);
     const double pq = for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> {
-      w.q[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(s.mass[i] * w.p[i] - h * w.damp[i]);
+      w.q[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(s.mass[i] * w.p[i] + h * d.row_times(i, w.p));
       return {w.p[i].dot(w.q[i])};
     })[0];
     if (!(pq > 0.0)) break;  // a non-positive curvature: D lost definiteness (degenerate elements)

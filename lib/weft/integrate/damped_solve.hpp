@@ -14,8 +14,8 @@ struct SolveReport {
 
 /// Vectors a solve needs, kept between solves so a step allocates nothing.
 struct SolveWorkspace {
-  Vec3s b, r, z, p, q, damp;
-  std::vector<Mat3> diagonal, inverse;  ///< D's diagonal blocks; (m I + h D_ii)^-1, the preconditioner
+  Vec3s b, r, z, p, q;
+  std::vector<Mat3> inverse;  ///< (m I + h D_ii)^-1 per vertex, the preconditioner
 };
 
 /// Solves (M + h D(x)) v_out = M v_in + h (f_explicit + M g) for v_out (m/s), where D is the damping

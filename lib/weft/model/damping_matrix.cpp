@@ -54,6 +54,15 @@ DampingMatrix::DampingMatrix(const ClothSystem& s) : system_(s) {
 
 void DampingMatrix::assemble(const std::vector<Mat32>& deformation) {
   const ClothSystem& s = system_;
+  // F K F^T = sum_pq K_pq F_p F_q^T: the outer products once per triangle, then 4 scaled sums per block.
+  outer_.resize(deformation.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, deformation.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t t = r.begin(); t != r.end(); ++t) {
+      const Vec3 f1 = deformation[t].col(0), f2 = deformation[t].col(1);
+      const double scale = s.tri_rest[t].area * s.tri_rest[t].damping;
+      outer_[t] = {scale * f1 * f1.transpose(), scale * f2 * f2.transpose(), scale * f1 * f2.transpose()};
+    }
+  });
   tbb::parallel_for(tbb::blocked_range<size_t>(0, blocks_.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t k = r.begin(); k != r.end(); ++k) {
       Mat3 sum = Mat3::Zero();
@@ -62,8 +71,9 @@ void DampingMatrix::assemble(const std::vector<Mat32>& deformation) {
         const TriangleRest& t = s.tri_rest[q.triangle];
         const Vec2 g1 = t.dm_inv.row(0).transpose(), g2 = t.dm_inv.row(1).transpose();
         const Vec2 g[3] = {-(g1 + g2), g1, g2};
-        const Mat32& f = deformation[q.triangle];
-        sum += (t.area * t.damping) * (f * corner_stiffness(t, g[q.a], g[q.b]) * f.transpose());
+        const Mat2 k = corner_stiffness(t, g[q.a], g[q.b]);
+        const std::array<Mat3, 3>& o = outer_[q.triangle];
+        sum.noalias() += k(0, 0) * o[0] + k(1, 1) * o[1] + k(0, 1) * o[2] + k(1, 0) * o[2].transpose();
       }
       blocks_[k] = sum;
     }
@@ -73,11 +83,7 @@ void DampingMatrix::assemble(const std::vector<Mat32>& deformation) {
 void DampingMatrix::multiply(const Vec3s& v, Vec3s& out) const {
   out.resize(v.size());
   tbb::parallel_for(tbb::blocked_range<int>(0, system_.vertex_count, 256), [&](const tbb::blocked_range<int>& r) {
-    for (int i = r.begin(); i != r.end(); ++i) {
-      Vec3 sum = Vec3::Zero();
-      for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) sum.noalias() += blocks_[k] * v[column_[k]];
-      out[i] = sum;
-    }
+    for (int i = r.begin(); i != r.end(); ++i) out[i] = row_times(i, v);
   });
 }
 

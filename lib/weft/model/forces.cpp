@@ -83,6 +83,12 @@ void InternalForces::gather_into(Vec3s& f, bool has_triangles, bool has_hinges) 
   });
 }
 
+const DampingMatrix& InternalForces::damping_matrix() {
+  if (!is_assembled_) damping_matrix_.assemble(deformation_);
+  is_assembled_ = true;
+  return damping_matrix_;
+}
+
 void InternalForces::damping_diagonal(std::vector<Mat3>& diagonal) {
   if (!is_assembled_) damping_matrix_.assemble(deformation_);
   is_assembled_ = true;

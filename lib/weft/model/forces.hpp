@@ -24,6 +24,8 @@ class InternalForces {
   /// stiffness is ~1e-5 of the mass term for fabrics, so the step treats it explicitly, within the stability
   /// bound of max_bending_damping_rate().
   void bending_damping(const Vec3s& v, Vec3s& f);
+  /// The membrane damping matrix D assembled at the last elastic() positions (damping forces are -D v).
+  const DampingMatrix& damping_matrix();
   /// Per vertex, the diagonal 3x3 block of the membrane damping matrix D at the last elastic() positions.
   void damping_diagonal(std::vector<Mat3>& diagonal);
   /// Total elastic energy at x, J (membrane + bending), for tests and diagnostics.

@@ -39,7 +39,7 @@ struct Solver {
   bool self_collision = false;      ///< cloth-cloth contact (not implemented in this version: error if true)
   double cfl = 0.9;                 ///< safety factor on the elastic stability estimate, in (0, 1]
   double max_step_displacement = 0; ///< m per step; 0 means half the shortest rest edge of the scene
-  double cg_tolerance = 1e-6;       ///< relative residual of the implicit damping solve
+  double cg_tolerance = 1e-5;       ///< relative residual of the implicit damping solve
   int cg_max_iterations = 200;
   int strain_iterations = 100;      ///< Gauss-Seidel sweeps of strain limiting per step
 };
