@@ -1,6 +1,7 @@
 #include "weft/model/damping_matrix.hpp"
 
 #include <algorithm>
+#include <map>
 #include <tbb/parallel_for.h>
 
 namespace weft::model {
@@ -15,46 +16,52 @@ Mat2 corner_stiffness(const TriangleRest& t, const Vec2& ga, const Vec2& gb) {
   return k;
 }
 
+// Compresses per-owner lists into start offsets and one flat array.
+template <class T>
+void flatten(const std::vector<std::vector<T>>& lists, std::vector<int>& start, std::vector<T>& flat) {
+  start.assign(lists.size() + 1, 0);
+  for (size_t k = 0; k < lists.size(); ++k) {
+    start[k + 1] = start[k] + int(lists[k].size());
+    flat.insert(flat.end(), lists[k].begin(), lists[k].end());
+  }
+}
+
 }  // namespace
 
 DampingMatrix::DampingMatrix(const ClothSystem& s) : system_(s) {
   const int n = s.vertex_count;
-  std::vector<std::vector<int>> neighbours(n);
-  for (int i = 0; i < n; ++i) neighbours[i].push_back(i);
-  for (const Edge& e : s.edges) {
-    neighbours[e.a].push_back(e.b);
-    neighbours[e.b].push_back(e.a);
+  std::vector<std::vector<Neighbour>> rows(n);
+  std::map<std::pair<int, int>, int> edge_of;
+  for (int e = 0; e < int(s.edges.size()); ++e) {
+    rows[s.edges[e].a].push_back({s.edges[e].b, e, true});
+    rows[s.edges[e].b].push_back({s.edges[e].a, e, false});
+    edge_of[{s.edges[e].a, s.edges[e].b}] = e;
   }
-  row_start_.assign(n + 1, 0);
-  diagonal_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    std::sort(neighbours[i].begin(), neighbours[i].end());
-    row_start_[i + 1] = row_start_[i] + int(neighbours[i].size());
-    for (int j : neighbours[i]) {
-      if (j == i) diagonal_[i] = int(column_.size());
-      column_.push_back(j);
+  for (auto& r : rows) std::sort(r.begin(), r.end(), [](const Neighbour& x, const Neighbour& y) { return x.vertex < y.vertex; });
+  flatten(rows, row_start_, row_);
+
+  std::vector<std::vector<Contribution>> diagonal_terms(n), edge_terms(s.edges.size());
+  for (int t = 0; t < int(s.triangles.size()); ++t) {
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) {
+        const int va = s.triangles[t][a], vb = s.triangles[t][b];
+        if (va == vb) {
+          diagonal_terms[va].push_back({t, a, b});
+        } else if (auto it = edge_of.find({va, vb}); it != edge_of.end()) {
+          edge_terms[it->second].push_back({t, a, b});  // (vb, va) is its transpose
+        }
+      }
     }
   }
-  auto block_of = [&](int i, int j) {
-    const auto first = column_.begin() + row_start_[i], last = column_.begin() + row_start_[i + 1];
-    return int(std::lower_bound(first, last, j) - column_.begin());
-  };
-  // Every (triangle, a, b) lands in exactly one block; list them per block, in triangle order.
-  std::vector<std::vector<Contribution>> per_block(column_.size());
-  for (int t = 0; t < int(s.triangles.size()); ++t)
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) per_block[block_of(s.triangles[t][a], s.triangles[t][b])].push_back({t, a, b});
-  contribution_start_.assign(column_.size() + 1, 0);
-  for (size_t k = 0; k < per_block.size(); ++k) {
-    contribution_start_[k + 1] = contribution_start_[k] + int(per_block[k].size());
-    contributions_.insert(contributions_.end(), per_block[k].begin(), per_block[k].end());
-  }
-  blocks_.assign(column_.size(), Mat3::Zero());
+  flatten(diagonal_terms, diagonal_terms_start_, diagonal_terms_);
+  flatten(edge_terms, edge_terms_start_, edge_terms_);
+  diagonal_.assign(n, Mat3::Zero());
+  edge_block_.assign(s.edges.size(), Mat3::Zero());
 }
 
 void DampingMatrix::assemble(const std::vector<Mat32>& deformation) {
   const ClothSystem& s = system_;
-  // F K F^T = sum_pq K_pq F_p F_q^T: the outer products once per triangle, then 4 scaled sums per block.
+  // F K F^T = sum_pq K_pq F_p F_q^T: the outer products once per triangle, then 4 scaled sums per term.
   outer_.resize(deformation.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, deformation.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t t = r.begin(); t != r.end(); ++t) {
@@ -63,20 +70,24 @@ void DampingMatrix::assemble(const std::vector<Mat32>& deformation) {
       outer_[t] = {scale * f1 * f1.transpose(), scale * f2 * f2.transpose(), scale * f1 * f2.transpose()};
     }
   });
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, blocks_.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t k = r.begin(); k != r.end(); ++k) {
-      Mat3 sum = Mat3::Zero();
-      for (int c = contribution_start_[k]; c < contribution_start_[k + 1]; ++c) {
-        const Contribution& q = contributions_[c];
-        const TriangleRest& t = s.tri_rest[q.triangle];
-        const Vec2 g1 = t.dm_inv.row(0).transpose(), g2 = t.dm_inv.row(1).transpose();
-        const Vec2 g[3] = {-(g1 + g2), g1, g2};
-        const Mat2 k = corner_stiffness(t, g[q.a], g[q.b]);
-        const std::array<Mat3, 3>& o = outer_[q.triangle];
-        sum.noalias() += k(0, 0) * o[0] + k(1, 1) * o[1] + k(0, 1) * o[2] + k(1, 0) * o[2].transpose();
-      }
-      blocks_[k] = sum;
+  auto sum_terms = [&](const std::vector<int>& start, const std::vector<Contribution>& terms, size_t k) {
+    Mat3 sum = Mat3::Zero();
+    for (int c = start[k]; c < start[k + 1]; ++c) {
+      const Contribution& q = terms[c];
+      const TriangleRest& t = s.tri_rest[q.triangle];
+      const Vec2 g1 = t.dm_inv.row(0).transpose(), g2 = t.dm_inv.row(1).transpose();
+      const Vec2 g[3] = {-(g1 + g2), g1, g2};
+      const Mat2 kab = corner_stiffness(t, g[q.a], g[q.b]);
+      const std::array<Mat3, 3>& o = outer_[q.triangle];
+      sum.noalias() += kab(0, 0) * o[0] + kab(1, 1) * o[1] + kab(0, 1) * o[2] + kab(1, 0) * o[2].transpose();
     }
+    return sum;
+  };
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, diagonal_.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t k = r.begin(); k != r.end(); ++k) diagonal_[k] = sum_terms(diagonal_terms_start_, diagonal_terms_, k);
+  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, edge_block_.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t k = r.begin(); k != r.end(); ++k) edge_block_[k] = sum_terms(edge_terms_start_, edge_terms_, k);
   });
 }
 

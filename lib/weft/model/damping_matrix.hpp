@@ -1,7 +1,8 @@
 #pragma once
-// The membrane damping matrix D, assembled in 3x3 blocks (block compressed rows) so that the conjugate
-// gradient iterations of the implicit damping solve multiply a sparse matrix instead of revisiting every
-// triangle. Rows are summed in a fixed order: results do not depend on the number of threads.
+// The membrane damping matrix D, assembled in 3x3 blocks: one per vertex (its diagonal block) and one per
+// edge (a, b) holding D_ab, with D_ba = D_ab^T implied. The conjugate gradient iterations of the implicit
+// damping solve then stream about 1 MB for a 64 x 64 sheet instead of revisiting every triangle. Rows are
+// summed in a fixed order: results do not depend on the number of threads.
 #include <array>
 #include <vector>
 
@@ -11,7 +12,7 @@ namespace weft::model {
 
 class DampingMatrix {
  public:
-  /// The sparsity of the system: a block for every vertex and every edge, both ways.
+  /// The sparsity of the system: its vertices and edges.
   explicit DampingMatrix(const ClothSystem& system);
 
   /// Assembles D (N s/m) from the triangles' deformation gradients F (#T, at the linearisation positions).
@@ -20,26 +21,35 @@ class DampingMatrix {
   void multiply(const Vec3s& v, Vec3s& out) const;
   /// Row i of D v, for solvers that fuse the product into their own loops.
   Vec3 row_times(int i, const Vec3s& v) const {
-    Vec3 sum = Vec3::Zero();
-    for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) sum.noalias() += blocks_[k] * v[column_[k]];
+    Vec3 sum = diagonal_[i] * v[i];
+    for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+      const Neighbour& n = row_[k];
+      sum.noalias() += n.is_first ? Vec3(edge_block_[n.edge] * v[n.vertex])
+                                  : Vec3(edge_block_[n.edge].transpose() * v[n.vertex]);
+    }
     return sum;
   }
   /// The diagonal block of vertex i.
-  const Mat3& diagonal(int i) const { return blocks_[diagonal_[i]]; }
+  const Mat3& diagonal(int i) const { return diagonal_[i]; }
 
  private:
+  struct Neighbour {
+    int vertex;     // the other end of the edge
+    int edge;
+    bool is_first;  // this row's vertex is the edge's `a`: the block is D_ab, else its transpose
+  };
   struct Contribution {
     int triangle;
-    int a, b;  // corners: block (vertex a, vertex b)
+    int a, b;  // corners
   };
   const ClothSystem& system_;
-  std::vector<int> row_start_;            // #V + 1
-  std::vector<int> column_;               // per block
-  std::vector<int> diagonal_;             // per vertex, its self block
-  std::vector<int> contribution_start_;   // per block + 1
-  std::vector<Contribution> contributions_;
-  std::vector<Mat3> blocks_;
-  std::vector<std::array<Mat3, 3>> outer_;  // per triangle: F1 F1^T, F2 F2^T, F1 F2^T (F_p: columns of F)
+  std::vector<int> row_start_;  // #V + 1
+  std::vector<Neighbour> row_;
+  // Per vertex, then per edge: the (triangle, corner, corner) terms summed into its block, in triangle order.
+  std::vector<int> diagonal_terms_start_, edge_terms_start_;
+  std::vector<Contribution> diagonal_terms_, edge_terms_;
+  std::vector<Mat3> diagonal_, edge_block_;
+  std::vector<std::array<Mat3, 3>> outer_;  // per triangle: F1 F1^T, F2 F2^T, F1 F2^T, scaled by A tau
 };
 
 }  // namespace weft::model
