@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "weft/cache/hdf5_reader.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -195,6 +197,31 @@ TEST(Cli, SolverFailureBelowDtMinExitsOne) {
   EXPECT_NE(r.output.find("strain limit"), std::string::npos) << r.output;
   const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
   EXPECT_EQ(log["totals"]["exit_code"], 1);
+}
+
+TEST(Cli, SameCacheWhateverTheThreadCount) {
+  // Fixed-order sums everywhere: positions are bitwise equal for 1 and 2 threads and on a repeat.
+  const fs::path dir = temp_dir();
+  std::string text = scene_text();
+  text.replace(text.find(R"("end": 3)"), 8, R"("end": 12)");
+  text.replace(text.find("[0.5, 0.5], \"resolution\": [6, 6]"), 32, "[0.5, 0.5], \"resolution\": [16, 16]");
+  const fs::path scene = write(dir / "s.json", text);
+  for (const char* run : {"t1 --threads 1", "t2 --threads 2", "t2b --threads 2"}) {
+    const std::string name(run, std::string(run).find(' '));
+    ASSERT_EQ(run_weft("run " + scene.string() + " -o " + (dir / name).string() + std::string(run).substr(name.size())).exit_code, 0);
+  }
+  weft::cache::Hdf5Reader one((dir / "t1" / "cache.h5").string());
+  for (const char* other : {"t2", "t2b"}) {
+    weft::cache::Hdf5Reader two((dir / other / "cache.h5").string());
+    ASSERT_EQ(one.frame_count(), 12);
+    ASSERT_EQ(two.frame_count(), 12);
+    for (int k = 0; k < 12; ++k) {
+      const weft::Vec3s a = one.positions(0, k), b = two.positions(0, k);
+      ASSERT_EQ(a.size(), b.size());
+      for (size_t i = 0; i < a.size(); ++i)
+        ASSERT_TRUE(a[i] == b[i]) << other << " frame " << k << " vertex " << i;  // bitwise, by design
+    }
+  }
 }
 
 }  // namespace
