@@ -61,15 +61,6 @@ DampingMatrix::DampingMatrix(const ClothSystem& s) : system_(s) {
 
 void DampingMatrix::assemble(const std::vector<Mat32>& deformation) {
   const ClothSystem& s = system_;
-  // F K F^T = sum_pq K_pq F_p F_q^T: the outer products once per triangle, then 4 scaled sums per term.
-  outer_.resize(deformation.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, deformation.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t t = r.begin(); t != r.end(); ++t) {
-      const Vec3 f1 = deformation[t].col(0), f2 = deformation[t].col(1);
-      const double scale = s.tri_rest[t].area * s.tri_rest[t].damping;
-      outer_[t] = {scale * f1 * f1.transpose(), scale * f2 * f2.transpose(), scale * f1 * f2.transpose()};
-    }
-  });
   auto sum_terms = [&](const std::vector<int>& start, const std::vector<Contribution>& terms, size_t k) {
     Mat3 sum = Mat3::Zero();
     for (int c = start[k]; c < start[k + 1]; ++c) {
@@ -77,9 +68,9 @@ void DampingMatrix::assemble(const std::vector<Mat32>& deformation) {
       const TriangleRest& t = s.tri_rest[q.triangle];
       const Vec2 g1 = t.dm_inv.row(0).transpose(), g2 = t.dm_inv.row(1).transpose();
       const Vec2 g[3] = {-(g1 + g2), g1, g2};
-      const Mat2 kab = corner_stiffness(t, g[q.a], g[q.b]);
-      const std::array<Mat3, 3>& o = outer_[q.triangle];
-      sum.noalias() += kab(0, 0) * o[0] + kab(1, 1) * o[1] + kab(0, 1) * o[2] + kab(1, 0) * o[2].transpose();
+      const Mat32& f = deformation[q.triangle];
+      const Mat32 fk = (t.area * t.damping) * (f * corner_stiffness(t, g[q.a], g[q.b]));
+      sum.noalias() += fk * f.transpose();
     }
     return sum;
   };

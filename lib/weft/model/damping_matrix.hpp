@@ -20,7 +20,7 @@ class DampingMatrix {
   /// out = D v, the negative of the damping forces for velocities v (m/s).
   void multiply(const Vec3s& v, Vec3s& out) const;
   /// Row i of D v, for solvers that fuse the product into their own loops.
-  Vec3 row_times(int i, const Vec3s& v) const {
+  [[gnu::always_inline]] Vec3 row_times(int i, const Vec3s& v) const {
     Vec3 sum = diagonal_[i] * v[i];
     for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
       const Neighbour& n = row_[k];
@@ -49,7 +49,6 @@ class DampingMatrix {
   std::vector<int> diagonal_terms_start_, edge_terms_start_;
   std::vector<Contribution> diagonal_terms_, edge_terms_;
   std::vector<Mat3> diagonal_, edge_block_;
-  std::vector<std::array<Mat3, 3>> outer_;  // per triangle: F1 F1^T, F2 F2^T, F1 F2^T, scaled by A tau
 };
 
 }  // namespace weft::model
