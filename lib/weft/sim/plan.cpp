@@ -2,8 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace weft::sim {
+namespace {
+
+std::string percent(double fraction) {
+  std::ostringstream s;
+  s << fraction * 100.0 << "%";
+  return s.str();
+}
+
+}  // namespace
 
 Plan make_plan(const scene::Scene& scene, const World& world, const std::string& dir) {
   Plan p;
@@ -25,7 +35,7 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
       {"time integration", true, "Bridson 2003: explicit elastic, implicit damping (CG), adaptive dt"},
       {"pins", p.pinned > 0,
        p.pinned > 0 ? std::to_string(p.pinned) + " pinned vertices" : "left out: no pins"},
-      {"strain limiting", true, "edges within " + std::to_string(scene.solver.strain_limit * 100.0) + "% per step"},
+      {"strain limiting", true, "edges within " + percent(scene.solver.strain_limit) + " of rest length per step"},
       {"obstacle contact", has_obstacles,
        has_obstacles ? std::to_string(scene.obstacles.size()) + " analytic obstacles, forecasting + Coulomb friction"
                      : "left out: no obstacles"},
