@@ -30,6 +30,28 @@ std::array<double, K> for_each_vertex_sum(int n, F&& body) {
   return total;
 }
 
+// Greedy vertex colouring in index order: deterministic.
+std::vector<std::vector<int>> vertex_colors(const model::ClothSystem& s) {
+  std::vector<std::vector<int>> adjacent(s.vertex_count);
+  for (const model::Edge& e : s.edges) {
+    adjacent[e.a].push_back(e.b);
+    adjacent[e.b].push_back(e.a);
+  }
+  std::vector<int> color(s.vertex_count, -1);
+  std::vector<std::vector<int>> groups;
+  for (int i = 0; i < s.vertex_count; ++i) {
+    std::vector<char> is_taken(groups.size() + 1, 0);
+    for (int j : adjacent[i])
+      if (color[j] >= 0) is_taken[color[j]] = 1;
+    int c = 0;
+    while (is_taken[c]) ++c;
+    if (c == int(groups.size())) groups.emplace_back();
+    groups[c].push_back(i);
+    color[i] = c;
+  }
+  return groups;
+}
+
 }  // namespace
 
 SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces& forces, double h,
@@ -52,15 +74,34 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
   tbb::parallel_for(0, n, [&](int i) {
     w.inverse[i] = s.is_pinned[i] ? Mat3::Zero() : Mat3((s.mass[i] * Mat3::Identity() + h * d.diagonal(i)).inverse());
   });
+  if (w.colors.empty()) w.colors = vertex_colors(s);
+  // Symmetric multi-colour block Gauss-Seidel on M + h D: z = M_sgs^-1 r.
+  auto precondition = [&](Vec3s& z, const Vec3s& r) {
+    tbb::parallel_for(0, n, [&](int i) { z[i] = Vec3::Zero(); });
+    auto relax = [&](int i) {
+      if (s.is_pinned[i]) return;
+      const Vec3 off = h * (d.row_times(i, z) - d.diagonal(i) * z[i]);
+      z[i] = w.inverse[i] * (r[i] - off);
+    };
+    for (const auto& group : w.colors)
+      tbb::parallel_for(0, int(group.size()), [&](int k) { relax(group[k]); });
+    for (int c = int(w.colors.size()) - 2; c >= 0; --c)
+      tbb::parallel_for(0, int(w.colors[c].size()), [&](int k) { relax(w.colors[c][k]); });
+  };
   // Residual of the start, r = b - (M + h D) v on free rows.
-  const auto [rz_start, b_sq] = for_each_vertex_sum<2>(n, [&](int i) -> std::array<double, 2> {
+  for_each_vertex_sum<2>(n, [&](int i) -> std::array<double, 2> {
     if (s.is_pinned[i]) {
       w.r[i] = w.z[i] = w.p[i] = Vec3::Zero();
       return {0.0, 0.0};
     }
     w.r[i] = w.b[i] - (s.mass[i] * v_out[i] + h * d.row_times(i, v_out));
-    w.z[i] = w.p[i] = w.inverse[i] * w.r[i];
-    return {w.r[i].dot(w.z[i]), w.b[i].dot(w.inverse[i] * w.b[i])};
+    return {0.0, 0.0};
+  });
+  precondition(w.z, w.r);
+  precondition(w.q, w.b);
+  const auto [rz_start, b_sq] = for_each_vertex_sum<2>(n, [&](int i) -> std::array<double, 2> {
+    w.p[i] = w.z[i];
+    return {w.r[i].dot(w.z[i]), w.b[i].dot(w.q[i])};
   });
   double rz = rz_start;
   const double target = tolerance * std::sqrt(b_sq);
@@ -74,11 +115,13 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
     const double rz_next = for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> {
       v_out[i] += alpha * w.p[i];
       w.r[i] -= alpha * w.q[i];
-      w.z[i] = w.inverse[i] * w.r[i];
-      return {w.r[i].dot(w.z[i])};
+      return {0.0};
     })[0];
-    const double beta = rz_next / rz;
-    rz = rz_next;
+    (void)rz_next;
+    precondition(w.z, w.r);
+    const double rz_next2 = for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> { return {w.r[i].dot(w.z[i])}; })[0];
+    const double beta = rz_next2 / rz;
+    rz = rz_next2;
     tbb::parallel_for(0, n, [&](int i) { w.p[i] = w.z[i] + beta * w.p[i]; });
     ++report.iterations;
   }

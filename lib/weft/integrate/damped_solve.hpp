@@ -16,6 +16,7 @@ struct SolveReport {
 struct SolveWorkspace {
   Vec3s b, r, z, p, q;
   std::vector<Mat3> inverse;  ///< (m I + h D_ii)^-1 per vertex, the preconditioner
+  std::vector<std::vector<int>> colors;  ///< vertices grouped so no two in a group share an edge
 };
 
 /// Solves (M + h D(x)) v_out = M v_in + h (f_explicit + M g) for v_out (m/s), where D is the damping
