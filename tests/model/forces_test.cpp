@@ -174,6 +174,28 @@ TEST(InternalForces, DampingDiagonalMatchesTheOperator) {
   }
 }
 
+TEST(DampingMatrix, ColoursShareNoEdgeAndSplitRowsSumToTheProduct) {
+  const ClothSystem s = build_cloth_system({small_patch()});
+  InternalForces forces(s);
+  Vec3s f, dv;
+  forces.elastic(perturbed(s.rest, 0.03, 43), f);
+  const DampingMatrix& d = forces.damping_matrix();
+  std::vector<int> color(s.vertex_count, -1);
+  for (size_t c = 0; c < d.colors().size(); ++c)
+    for (int v : d.colors()[c]) color[v] = int(c);
+  for (const Edge& e : s.edges) {
+    ASSERT_GE(color[e.a], 0);
+    EXPECT_NE(color[e.a], color[e.b]) << "edge " << e.a << "-" << e.b;
+  }
+  const Vec3s v = perturbed(Vec3s(s.vertex_count, Vec3::Zero()), 1.0, 44);
+  d.multiply(v, dv);
+  for (int i = 0; i < s.vertex_count; ++i) {
+    // The same terms summed in another order: equal to round-off.
+    const Vec3 split = d.diagonal(i) * v[i] + d.lower_times(i, v) + d.upper_times(i, v);
+    EXPECT_LT((split - dv[i]).norm(), 1e-12 * dv[i].norm() + 1e-15) << "vertex " << i;
+  }
+}
+
 TEST(BendingForces, AreTheNegativeEnergyGradient) {
   scene::Cloth c = small_patch();
   c.material.stretch_stiffness = 1e-9;  // isolate bending

@@ -30,26 +30,18 @@ std::array<double, K> for_each_vertex_sum(int n, F&& body) {
   return total;
 }
 
-// Greedy vertex colouring in index order: deterministic.
-std::vector<std::vector<int>> vertex_colors(const model::ClothSystem& s) {
-  std::vector<std::vector<int>> adjacent(s.vertex_count);
-  for (const model::Edge& e : s.edges) {
-    adjacent[e.a].push_back(e.b);
-    adjacent[e.b].push_back(e.a);
+// Runs body(i) over each colour group in turn (in reverse when asked), each group in parallel, and returns the
+// sums of what it returns, deterministically: block order within a group, groups in sweep order.
+template <int K, class F>
+std::array<double, K> sweep_colors(const std::vector<std::vector<int>>& groups, bool is_reverse, F&& body) {
+  std::array<double, K> total{};
+  for (size_t c = 0; c < groups.size(); ++c) {
+    const std::vector<int>& group = groups[is_reverse ? groups.size() - 1 - c : c];
+    const std::array<double, K> sum =
+        for_each_vertex_sum<K>(int(group.size()), [&](int k) { return body(group[k]); });
+    for (int j = 0; j < K; ++j) total[j] += sum[j];
   }
-  std::vector<int> color(s.vertex_count, -1);
-  std::vector<std::vector<int>> groups;
-  for (int i = 0; i < s.vertex_count; ++i) {
-    std::vector<char> is_taken(groups.size() + 1, 0);
-    for (int j : adjacent[i])
-      if (color[j] >= 0) is_taken[color[j]] = 1;
-    int c = 0;
-    while (is_taken[c]) ++c;
-    if (c == int(groups.size())) groups.emplace_back();
-    groups[c].push_back(i);
-    color[i] = c;
-  }
-  return groups;
+  return total;
 }
 
 }  // namespace
@@ -60,69 +52,67 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
                              SolveWorkspace& w, Vec3s& warm_start, Vec3s& v_out) {
   const int n = s.vertex_count;
   SolveReport report;
-  for (Vec3s* v : {&w.b, &w.r, &w.z, &w.p, &w.q, &v_out}) v->resize(n);
+  for (Vec3s* v : {&w.b, &w.r, &w.z, &w.p, &w.t, &w.u, &w.y, &w.c, &v_out}) v->resize(n);
   const bool is_warm = int(warm_start.size()) == n;
   // Start from the explicit update (exact when damping is zero) plus the last solve's damping correction.
+  // Pinned rows stay zero in every solver vector, so they drop out of the sweeps below.
+  const model::DampingMatrix& d = forces.damping_matrix();
+  w.inverse.resize(n);
   tbb::parallel_for(0, n, [&](int i) {
     w.b[i] = s.mass[i] * v_in[i] + h * (f_explicit[i] + s.mass[i] * gravity);
     v_out[i] = s.is_pinned[i] ? pinned_velocity[i]
                               : Vec3(w.b[i] / s.mass[i] + (is_warm ? warm_start[i] : Vec3::Zero()));
-  });
-  // Block Jacobi: the 3x3 diagonal blocks of M + h D, inverted once per solve.
-  const model::DampingMatrix& d = forces.damping_matrix();
-  w.inverse.resize(n);
-  tbb::parallel_for(0, n, [&](int i) {
     w.inverse[i] = s.is_pinned[i] ? Mat3::Zero() : Mat3((s.mass[i] * Mat3::Identity() + h * d.diagonal(i)).inverse());
+    w.r[i] = w.z[i] = w.p[i] = w.t[i] = w.u[i] = w.y[i] = w.c[i] = Vec3::Zero();
   });
-  if (w.colors.empty()) w.colors = vertex_colors(s);
-  // Symmetric multi-colour block Gauss-Seidel on M + h D: z = M_sgs^-1 r.
-  auto precondition = [&](Vec3s& z, const Vec3s& r) {
-    tbb::parallel_for(0, n, [&](int i) { z[i] = Vec3::Zero(); });
-    auto relax = [&](int i) {
-      if (s.is_pinned[i]) return;
-      const Vec3 off = h * (d.row_times(i, z) - d.diagonal(i) * z[i]);
-      z[i] = w.inverse[i] * (r[i] - off);
-    };
-    for (const auto& group : w.colors)
-      tbb::parallel_for(0, int(group.size()), [&](int k) { relax(group[k]); });
-    for (int c = int(w.colors.size()) - 2; c >= 0; --c)
-      tbb::parallel_for(0, int(w.colors[c].size()), [&](int k) { relax(w.colors[c][k]); });
-  };
-  // Residual of the start, r = b - (M + h D) v on free rows.
-  for_each_vertex_sum<2>(n, [&](int i) -> std::array<double, 2> {
-    if (s.is_pinned[i]) {
-      w.r[i] = w.z[i] = w.p[i] = Vec3::Zero();
-      return {0.0, 0.0};
-    }
-    w.r[i] = w.b[i] - (s.mass[i] * v_out[i] + h * d.row_times(i, v_out));
-    return {0.0, 0.0};
-  });
-  precondition(w.z, w.r);
-  precondition(w.q, w.b);
-  const auto [rz_start, b_sq] = for_each_vertex_sum<2>(n, [&](int i) -> std::array<double, 2> {
-    w.p[i] = w.z[i];
-    return {w.r[i].dot(w.z[i]), w.b[i].dot(w.q[i])};
+  // Symmetric Gauss-Seidel, A = L + G + L^T with G the diagonal blocks and W = G + L, solved by conjugate
+  // gradients on W^-1 A W^-T with the preconditioner G (Eisenstat 1981): the iterates of CG on A
+  // preconditioned with W G^-1 W^T, at one product by L and one by L^T per iteration, about one by A.
+  // r, z, p, u live in the transformed space; t = W^-T p is the search direction of v.
+  const std::vector<std::vector<int>>& colors = d.colors();
+  auto block = [&](int i, const Vec3& x) -> Vec3 { return s.mass[i] * x + h * (d.diagonal(i) * x); };  // G_i x
+  // One forward sweep: the residual of the start on free rows, r = b - A v, then r^ = W^-1 r and, for the
+  // tolerance, u = W^-1 b, so that r.M^-1.r = r^.G.r^ and b.M^-1.b = u.G.u.
+  const auto [rz_start, b_sq] = sweep_colors<2>(colors, false, [&](int i) -> std::array<double, 2> {
+    if (s.is_pinned[i]) return {0.0, 0.0};
+    const Vec3 r = w.b[i] - (s.mass[i] * v_out[i] + h * d.row_times(i, v_out));
+    w.r[i] = w.inverse[i] * (r - h * d.lower_times(i, w.r));
+    w.u[i] = w.inverse[i] * (w.b[i] - h * d.lower_times(i, w.u));
+    w.z[i] = block(i, w.r[i]);
+    return {w.r[i].dot(w.z[i]), w.u[i].dot(block(i, w.u[i]))};
   });
   double rz = rz_start;
+  double beta = 0.0;
   const double target = tolerance * std::sqrt(b_sq);
   while (std::sqrt(std::max(rz, 0.0)) > target && report.iterations < max_iterations) {
-    const double pq = for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> {
-      w.q[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(s.mass[i] * w.p[i] + h * d.row_times(i, w.p));
-      return {w.p[i].dot(w.q[i])};
+    // t = W^-T p in reverse colour order, with the direction update p = z + beta p fused in; y = h L^T t, so
+    // that G t = p - y.
+    sweep_colors<0>(colors, true, [&](int i) -> std::array<double, 0> {
+      if (s.is_pinned[i]) return {};
+      w.p[i] = w.z[i] + beta * w.p[i];
+      w.y[i] = h * d.upper_times(i, w.t);
+      w.t[i] = w.inverse[i] * (w.p[i] - w.y[i]);
+      return {};
+    });
+    // q = W^-1 A W^-T p = t + u with u = W^-1 (p - G t) = W^-1 y, since A = W + W^T - G; c = G q = p - h L u.
+    const double pq = sweep_colors<1>(colors, false, [&](int i) -> std::array<double, 1> {
+      if (s.is_pinned[i]) return {0.0};
+      const Vec3 lower = h * d.lower_times(i, w.u);
+      w.u[i] = w.inverse[i] * (w.y[i] - lower);
+      w.c[i] = w.p[i] - lower;
+      return {w.p[i].dot(w.t[i] + w.u[i])};
     })[0];
     if (!(pq > 0.0)) break;  // a non-positive curvature: D lost definiteness (degenerate elements)
     const double alpha = rz / pq;
+    // z = G r is updated alongside r, from c, instead of multiplied out again.
     const double rz_next = for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> {
-      v_out[i] += alpha * w.p[i];
-      w.r[i] -= alpha * w.q[i];
-      return {0.0};
+      v_out[i] += alpha * w.t[i];
+      w.r[i] -= alpha * (w.t[i] + w.u[i]);
+      w.z[i] -= alpha * w.c[i];
+      return {w.r[i].dot(w.z[i])};
     })[0];
-    (void)rz_next;
-    precondition(w.z, w.r);
-    const double rz_next2 = for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> { return {w.r[i].dot(w.z[i])}; })[0];
-    const double beta = rz_next2 / rz;
-    rz = rz_next2;
-    tbb::parallel_for(0, n, [&](int i) { w.p[i] = w.z[i] + beta * w.p[i]; });
+    beta = rz_next / rz;
+    rz = rz_next;
     ++report.iterations;
   }
   report.relative_residual = b_sq > 0.0 ? std::sqrt(std::max(rz, 0.0) / b_sq) : 0.0;

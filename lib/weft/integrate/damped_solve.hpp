@@ -14,9 +14,8 @@ struct SolveReport {
 
 /// Vectors a solve needs, kept between solves so a step allocates nothing.
 struct SolveWorkspace {
-  Vec3s b, r, z, p, q;
-  std::vector<Mat3> inverse;  ///< (m I + h D_ii)^-1 per vertex, the preconditioner
-  std::vector<std::vector<int>> colors;  ///< vertices grouped so no two in a group share an edge
+  Vec3s b, r, z, p, t, u, y, c;
+  std::vector<Mat3> inverse;  ///< (m I + h D_ii)^-1 per vertex, the preconditioner's diagonal
 };
 
 /// Solves (M + h D(x)) v_out = M v_in + h (f_explicit + M g) for v_out (m/s), where D is the damping
@@ -24,7 +23,7 @@ struct SolveWorkspace {
 /// Pinned vertices take `pinned_velocity` (their rows are held, as constraints of the solve).
 /// `warm_start` is the damping correction v_out - (explicit update) of the previous solve (empty: none);
 /// consecutive half steps share D, so it is a good first guess. On return it holds this solve's correction.
-/// Preconditioned with the inverse diagonal blocks of M + h D (block Jacobi). Converged when the residual, in
+/// Preconditioned with symmetric multi-colour block Gauss-Seidel on M + h D. Converged when the residual, in
 /// the norm of the preconditioner, is at most `tolerance` times the right-hand side.
 SolveReport damped_half_step(const model::ClothSystem& system, model::InternalForces& forces, double h,
                              const Vec3s& v_in, const Vec3s& f_explicit, const Vec3& gravity,

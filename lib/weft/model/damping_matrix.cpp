@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <utility>
 #include <tbb/parallel_for.h>
 
 namespace weft::model {
@@ -37,8 +38,25 @@ DampingMatrix::DampingMatrix(const ClothSystem& s) : system_(s) {
     rows[s.edges[e].b].push_back({s.edges[e].a, e, false});
     edge_of[{s.edges[e].a, s.edges[e].b}] = e;
   }
-  for (auto& r : rows) std::sort(r.begin(), r.end(), [](const Neighbour& x, const Neighbour& y) { return x.vertex < y.vertex; });
+  // Greedy colouring in vertex order: deterministic, three colours on a regular triangle grid.
+  std::vector<int> color(n, -1);
+  for (int i = 0; i < n; ++i) {
+    std::vector<char> is_taken(colors_.size() + 1, 0);
+    for (const Neighbour& q : rows[i])
+      if (color[q.vertex] >= 0) is_taken[color[q.vertex]] = 1;
+    color[i] = int(std::find(is_taken.begin(), is_taken.end(), 0) - is_taken.begin());
+    if (color[i] == int(colors_.size())) colors_.emplace_back();
+    colors_[color[i]].push_back(i);
+  }
+  row_split_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    std::sort(rows[i].begin(), rows[i].end(), [&](const Neighbour& x, const Neighbour& y) {
+      return std::make_pair(color[x.vertex], x.vertex) < std::make_pair(color[y.vertex], y.vertex);
+    });
+    row_split_[i] = int(std::count_if(rows[i].begin(), rows[i].end(), [&](const Neighbour& q) { return color[q.vertex] < color[i]; }));
+  }
   flatten(rows, row_start_, row_);
+  for (int i = 0; i < n; ++i) row_split_[i] += row_start_[i];
 
   std::vector<std::vector<Contribution>> diagonal_terms(n), edge_terms(s.edges.size());
   for (int t = 0; t < int(s.triangles.size()); ++t) {

@@ -2,7 +2,9 @@
 // The membrane damping matrix D, assembled in 3x3 blocks: one per vertex (its diagonal block) and one per
 // edge (a, b) holding D_ab, with D_ba = D_ab^T implied. The conjugate gradient iterations of the implicit
 // damping solve then stream about 1 MB for a 64 x 64 sheet instead of revisiting every triangle. Rows are
-// summed in a fixed order: results do not depend on the number of threads.
+// summed in a fixed order: results do not depend on the number of threads. Vertices are coloured so that no
+// two of a colour share an edge, and each row lists its neighbours of lower colours first, so Gauss-Seidel
+// sweeps can relax a whole colour in parallel.
 #include <array>
 #include <vector>
 
@@ -21,18 +23,31 @@ class DampingMatrix {
   void multiply(const Vec3s& v, Vec3s& out) const;
   /// Row i of D v, for solvers that fuse the product into their own loops.
   [[gnu::always_inline]] Vec3 row_times(int i, const Vec3s& v) const {
-    Vec3 sum = diagonal_[i] * v[i];
-    for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+    return diagonal_[i] * v[i] + lower_times(i, v) + upper_times(i, v);
+  }
+  /// Row i of D v over the neighbours of lower colour only.
+  [[gnu::always_inline]] Vec3 lower_times(int i, const Vec3s& v) const {
+    return neighbours_times(row_start_[i], row_split_[i], v);
+  }
+  /// Row i of D v over the neighbours of higher colour only.
+  [[gnu::always_inline]] Vec3 upper_times(int i, const Vec3s& v) const {
+    return neighbours_times(row_split_[i], row_start_[i + 1], v);
+  }
+  /// Vertices grouped by colour, in colour order: no two vertices of a group share an edge.
+  const std::vector<std::vector<int>>& colors() const { return colors_; }
+  /// The diagonal block of vertex i.
+  const Mat3& diagonal(int i) const { return diagonal_[i]; }
+
+ private:
+  [[gnu::always_inline]] Vec3 neighbours_times(int begin, int end, const Vec3s& v) const {
+    Vec3 sum = Vec3::Zero();
+    for (int k = begin; k < end; ++k) {
       const Neighbour& n = row_[k];
       sum.noalias() += n.is_first ? Vec3(edge_block_[n.edge] * v[n.vertex])
                                   : Vec3(edge_block_[n.edge].transpose() * v[n.vertex]);
     }
     return sum;
   }
-  /// The diagonal block of vertex i.
-  const Mat3& diagonal(int i) const { return diagonal_[i]; }
-
- private:
   struct Neighbour {
     int vertex;     // the other end of the edge
     int edge;
@@ -44,6 +59,8 @@ class DampingMatrix {
   };
   const ClothSystem& system_;
   std::vector<int> row_start_;  // #V + 1
+  std::vector<int> row_split_;  // #V, first neighbour of higher colour
+  std::vector<std::vector<int>> colors_;
   std::vector<Neighbour> row_;
   // Per vertex, then per edge: the (triangle, corner, corner) terms summed into its block, in triangle order.
   std::vector<int> diagonal_terms_start_, edge_terms_start_;

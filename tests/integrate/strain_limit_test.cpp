@@ -1,0 +1,84 @@
+// Strain limiting (Bridson et al. 2002): every edge ends the step within the limit, momentum is kept.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "weft/integrate/strain_limit.hpp"
+#include "weft/model/cloth_system.hpp"
+#include "weft/scene/grid.hpp"
+
+namespace weft::integrate {
+namespace {
+
+model::ClothSystem patch(int n) {
+  scene::Cloth c;
+  c.name = "patch";
+  const scene::TriangleMesh mesh = scene::make_grid(0.3, 0.3, n, n);
+  c.positions = mesh.positions;
+  c.triangles = mesh.triangles;
+  c.material = {"", 0.15, 261.0, 100.0, 1e-5, 1e-3, 0.3, 3e-4};
+  return model::build_cloth_system({c});
+}
+
+// Random velocities large enough to stretch and compress many edges by 30% in one step.
+Vec3s wild_velocities(int n, double dt, double edge, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Vec3s v(n);
+  for (Vec3& x : v) x = Vec3(u(rng), u(rng), u(rng)) * (0.3 * edge / dt);
+  return v;
+}
+
+TEST(StrainLimit, EveryEdgeEndsWithinTheLimitAndMomentumIsKept) {
+  const model::ClothSystem s = patch(9);
+  const double dt = 1e-3, limit = 0.1;
+  Vec3s v = wild_velocities(s.vertex_count, dt, s.shortest_edge, 3);
+  Vec3 momentum_before = Vec3::Zero();
+  for (int i = 0; i < s.vertex_count; ++i) momentum_before += s.mass[i] * v[i];
+  std::vector<char> touched;
+  const StrainReport report = limit_strain(s, s.rest, dt, limit, 500, {}, touched, v);
+  ASSERT_GT(report.corrected_edges, 0);
+  Vec3s end(s.vertex_count);
+  for (int i = 0; i < s.vertex_count; ++i) end[i] = s.rest[i] + dt * v[i];
+  EXPECT_LE(max_edge_strain(s, end), limit);  // the sweeps aim inside the limit by 1e-6 of it
+  Vec3 momentum_after = Vec3::Zero();
+  double scale = 0.0;
+  for (int i = 0; i < s.vertex_count; ++i) {
+    momentum_after += s.mass[i] * v[i];
+    scale += s.mass[i] * v[i].norm();
+  }
+  // Equal and opposite, mass-weighted corrections: momentum kept to round-off of the sums.
+  EXPECT_LT((momentum_after - momentum_before).norm(), 1e-12 * scale);
+}
+
+TEST(StrainLimit, LeavesEdgesWithinTheLimitAlone) {
+  const model::ClothSystem s = patch(5);
+  Vec3s v(s.vertex_count, Vec3(0.1, -0.2, 0.3));  // rigid translation: no edge changes length
+  const Vec3s before = v;
+  std::vector<char> touched;
+  const StrainReport report = limit_strain(s, s.rest, 1e-3, 0.1, 10, {}, touched, v);
+  EXPECT_EQ(report.corrected_edges, 0);
+  EXPECT_EQ(report.sweeps, 0);
+  for (int i = 0; i < s.vertex_count; ++i) EXPECT_EQ(v[i], before[i]);
+}
+
+TEST(StrainLimit, ContactVerticesKeepNoCorrectionIntoTheirObstacle) {
+  const model::ClothSystem s = patch(5);
+  const double dt = 1e-3;
+  const Vec3s start = wild_velocities(s.vertex_count, dt, s.shortest_edge, 7);
+  std::vector<char> touched;
+  // Without contact, some corrections point down (-y): the test has something to forbid.
+  Vec3s free = start;
+  limit_strain(s, s.rest, dt, 0.1, 200, {}, touched, free);
+  int pushed_down = 0;
+  for (int i = 0; i < s.vertex_count; ++i) pushed_down += free[i].y() < start[i].y();
+  ASSERT_GT(pushed_down, 0);
+  // With every vertex on a floor below it, no correction takes any vertex further down.
+  Vec3s v = start;
+  limit_strain(s, s.rest, dt, 0.1, 200, Vec3s(s.vertex_count, Vec3::UnitY()), touched, v);
+  for (int i = 0; i < s.vertex_count; ++i) EXPECT_GE(v[i].y(), start[i].y()) << "vertex " << i;
+}
+
+}  // namespace
+}  // namespace weft::integrate
