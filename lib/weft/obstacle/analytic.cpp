@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "weft/core/check.hpp"
+#include "weft/obstacle/rigid_sample.hpp"
 
 namespace weft::obstacle {
 
@@ -71,16 +72,10 @@ AnalyticObstacle::AnalyticObstacle(std::string name, const scene::Shape& shape, 
 }
 
 Sample AnalyticObstacle::sample(const Vec3& x, double t) const {
-  const Pose pose = motion_.pose(t);
-  // A rigid map preserves distances: phi_world(x) = phi_local(pose^-1 x), grad rotates with the pose.
-  const LocalDistance local = shape_distance(shape_, pose.apply_inverse(x));
-  Sample s;
-  s.phi = local.phi;
-  s.normal = pose.rotation * local.normal;
-  // The obstacle's material point nearest x: x itself inside, its nearest surface point outside.
-  const Vec3 nearest = x - std::max(local.phi, 0.0) * s.normal;
-  s.velocity = motion_.velocity(nearest, t);
-  return s;
+  return rigid_sample(motion_, x, t, [&](const Vec3& local) {
+    const LocalDistance d = shape_distance(shape_, local);
+    return std::make_pair(d.phi, d.normal);
+  });
 }
 
 }  // namespace weft::obstacle
