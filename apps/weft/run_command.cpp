@@ -1,10 +1,10 @@
+#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <tbb/global_control.h>
 
 #include "commands.hpp"
 #include "errors.hpp"
@@ -53,7 +53,8 @@ int run_command(const RunArgs& args) {
     options.output_dir = args.output_dir.empty() ? scene.output.dir : args.output_dir;
     options.first_frame = scene.frames.start;
     options.last_frame = scene.frames.end;
-    if (!args.frames.empty()) std::tie(options.first_frame, options.last_frame) = parse_frames(args.frames, scene.frames);
+    if (!args.frames.empty())
+      std::tie(options.first_frame, options.last_frame) = parse_frames(args.frames, scene.frames);
 
     const bool is_terminal = isatty(STDERR_FILENO);
     const int total = options.last_frame - options.first_frame + 1;
@@ -62,15 +63,16 @@ int run_command(const RunArgs& args) {
       ++done;
       if (args.is_quiet) return;
       if (is_terminal) {
-        std::fprintf(stderr, "\rframe %d (%d/%d)  %d substeps  %.0f ms  min distance %s m  strain %.3f   ", r.frame, done,
-                     total, r.substeps, r.wall_seconds * 1e3, format_distance(r.min_obstacle_distance).c_str(),
+        std::fprintf(stderr, "\rframe %d (%d/%d)  %d substeps  %.0f ms  min distance %s m  strain %.3f   ", r.frame,
+                     done, total, r.substeps, r.wall_seconds * 1e3, format_distance(r.min_obstacle_distance).c_str(),
                      r.max_strain);
         if (done == total) std::fputc('\n', stderr);
       } else {
-        std::printf("frame=%d time=%.6g substeps=%d wall_seconds=%.4f min_obstacle_distance=%s penetrating_vertices=%d "
-                    "max_strain=%.5f\n",
-                    r.frame, r.time, r.substeps, r.wall_seconds, format_distance(r.min_obstacle_distance).c_str(),
-                    r.penetrating_vertices, r.max_strain);
+        std::printf(
+            "frame=%d time=%.6g substeps=%d wall_seconds=%.4f min_obstacle_distance=%s penetrating_vertices=%d "
+            "max_strain=%.5f\n",
+            r.frame, r.time, r.substeps, r.wall_seconds, format_distance(r.min_obstacle_distance).c_str(),
+            r.penetrating_vertices, r.max_strain);
         std::fflush(stdout);
       }
     };

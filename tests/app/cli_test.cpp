@@ -47,25 +47,28 @@ fs::path write(const fs::path& path, const std::string& text) {
 }
 
 // A small valid scene: a 0.5 m sheet over a sphere, 3 frames. `material` and `extra` splice in variations.
-std::string scene_text(const std::string& material = R"("preset": "cotton")", const std::string& mesh =
-                           R"({"grid": {"size": [0.5, 0.5], "resolution": [6, 6]}})",
+std::string scene_text(const std::string& material = R"("preset": "cotton")",
+                       const std::string& mesh = R"({"grid": {"size": [0.5, 0.5], "resolution": [6, 6]}})",
                        const std::string& output = R"("hdf5": true, "obj": true)") {
   return R"({
   "frames": {"start": 1, "end": 3, "fps": 24},
-  "cloths": [{"name": "sheet", "mesh": )" + mesh + R"(,
+  "cloths": [{"name": "sheet", "mesh": )" +
+         mesh + R"(,
               "transform": {"translate": [0, 0.3, 0]},
-              "material": {)" + material + R"(}}],
+              "material": {)" +
+         material + R"(}}],
   "obstacles": [{"name": "ball", "shape": {"sphere": {"radius": 0.2}}}],
-  "output": {"dir": "unused", )" + output + R"(}
+  "output": {"dir": "unused", )" +
+         output + R"(}
 })";
 }
 
 TEST(Cli, VersionAndUsage) {
   EXPECT_EQ(run_weft("--version").exit_code, 0);
   EXPECT_NE(run_weft("--version").output.find("weft "), std::string::npos);
-  EXPECT_EQ(run_weft("run").exit_code, 2);                  // missing scene argument
-  EXPECT_EQ(run_weft("run a.json --bogus").exit_code, 2);   // unknown option
-  EXPECT_EQ(run_weft("frobnicate").exit_code, 2);           // unknown subcommand
+  EXPECT_EQ(run_weft("run").exit_code, 2);                 // missing scene argument
+  EXPECT_EQ(run_weft("run a.json --bogus").exit_code, 2);  // unknown option
+  EXPECT_EQ(run_weft("frobnicate").exit_code, 2);          // unknown subcommand
   EXPECT_EQ(run_weft("--help").exit_code, 0);
 }
 
@@ -82,8 +85,8 @@ TEST(Cli, RunWritesTheRequestedOutputs) {
   }
   const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
   ASSERT_EQ(log["frames"].size(), 3u);
-  for (const char* key : {"frame", "time", "wall_seconds", "substeps", "min_obstacle_distance", "penetrating_vertices",
-                          "max_strain"})
+  for (const char* key :
+       {"frame", "time", "wall_seconds", "substeps", "min_obstacle_distance", "penetrating_vertices", "max_strain"})
     EXPECT_TRUE(log["frames"][1].contains(key)) << key;
   EXPECT_EQ(log["totals"]["exit_code"], 0);
   EXPECT_EQ(log["frames"][0]["substeps"], 0);  // frame `start` is the initial state, written as it is
@@ -91,9 +94,9 @@ TEST(Cli, RunWritesTheRequestedOutputs) {
 
 TEST(Cli, OutputsNotAskedForAreNotWritten) {
   const fs::path dir = temp_dir();
-  const fs::path scene = write(dir / "s.json", scene_text(R"("preset": "cotton")",
-                                                          R"({"grid": {"size": [0.5, 0.5], "resolution": [6, 6]}})",
-                                                          R"("hdf5": false, "obj": false)"));
+  const fs::path scene = write(
+      dir / "s.json", scene_text(R"("preset": "cotton")", R"({"grid": {"size": [0.5, 0.5], "resolution": [6, 6]}})",
+                                 R"("hdf5": false, "obj": false)"));
   const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string() + " --frames 1:2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out" / "cache.h5"));
@@ -208,7 +211,9 @@ TEST(Cli, SameCacheWhateverTheThreadCount) {
   const fs::path scene = write(dir / "s.json", text);
   for (const char* run : {"t1 --threads 1", "t2 --threads 2", "t2b --threads 2"}) {
     const std::string name(run, std::string(run).find(' '));
-    ASSERT_EQ(run_weft("run " + scene.string() + " -o " + (dir / name).string() + std::string(run).substr(name.size())).exit_code, 0);
+    ASSERT_EQ(run_weft("run " + scene.string() + " -o " + (dir / name).string() + std::string(run).substr(name.size()))
+                  .exit_code,
+              0);
   }
   weft::cache::Hdf5Reader one((dir / "t1" / "cache.h5").string());
   for (const char* other : {"t2", "t2b"}) {

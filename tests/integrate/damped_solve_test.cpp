@@ -1,10 +1,10 @@
 // The implicit damping solve: its answer satisfies (M + h D) v = b on free rows, pinned rows are held.
+#include "weft/integrate/damped_solve.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "weft/integrate/damped_solve.hpp"
 
 namespace weft::integrate {
 namespace {
@@ -54,7 +54,7 @@ TEST(DampedHalfStep, SolvesTheImplicitSystemAndHoldsPins) {
   Vec3s warm, v_out, dv;
   const SolveReport report = damped_half_step(s, forces, h, v_in, f_explicit, g, pinned, 1e-10, 200, work, warm, v_out);
   ASSERT_TRUE(report.is_converged);
-  EXPECT_GT(report.iterations, 0);  // the damping couples vertices: a real solve, not the explicit update
+  EXPECT_GT(report.iterations, 0);                // the damping couples vertices: a real solve, not the explicit update
   EXPECT_EQ((v_out[0] - pinned[0]).norm(), 0.0);  // held exactly, not solved for
   forces.damping_matrix().multiply(v_out, dv);
   for (int i = 1; i < s.vertex_count; ++i) {

@@ -1,10 +1,11 @@
 // Strain limiting (Bridson et al. 2002): every edge ends the step within the limit, momentum is kept.
+#include "weft/integrate/strain_limit.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "weft/integrate/strain_limit.hpp"
 #include "weft/model/cloth_system.hpp"
 #include "weft/scene/grid.hpp"
 

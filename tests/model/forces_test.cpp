@@ -1,4 +1,6 @@
 // Internal forces: gradients against central differences, momentum conservation, damping symmetry.
+#include "weft/model/forces.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include "weft/core/error.hpp"
 #include "weft/model/bending.hpp"
 #include "weft/model/cloth_system.hpp"
-#include "weft/model/forces.hpp"
 #include "weft/model/membrane.hpp"
 
 namespace weft::model {
@@ -151,7 +152,7 @@ TEST(InternalForces, DampingIsLinearSymmetricAndDissipative) {
     scale += std::abs(a[i].dot(fb[i]));
   }
   EXPECT_NEAR(a_fb, b_fa, 1e-12 * scale);  // symmetric damping matrix
-  EXPECT_LT(a_fa, 0.0);                      // dissipative: power v . f_d < 0
+  EXPECT_LT(a_fa, 0.0);                    // dissipative: power v . f_d < 0
 }
 
 TEST(InternalForces, DampingDiagonalMatchesTheOperator) {
@@ -210,8 +211,8 @@ TEST(ClothSystem, LumpedMassIsDensityTimesArea) {
   const ClothSystem s = build_cloth_system({small_patch()});
   double total = 0;
   for (double m : s.mass) total += m;
-  EXPECT_NEAR(total, 0.15 * 0.3 * 0.2, 1e-15);  // round-off of a sum of 12 terms
-  EXPECT_EQ(s.edges.size(), 3u * 3 + 4u * 2 + 6u);  // horizontal + vertical + diagonals
+  EXPECT_NEAR(total, 0.15 * 0.3 * 0.2, 1e-15);       // round-off of a sum of 12 terms
+  EXPECT_EQ(s.edges.size(), 3u * 3 + 4u * 2 + 6u);   // horizontal + vertical + diagonals
   EXPECT_EQ(s.hinges.size(), s.edges.size() - 10u);  // interior edges: all but the 10 on the boundary
 }
 

@@ -1,11 +1,12 @@
 // Interface forecasting and friction of the obstacle contact stage.
+#include "weft/response/obstacle_contact.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "weft/obstacle/analytic.hpp"
-#include "weft/response/obstacle_contact.hpp"
 
 namespace weft::response {
 namespace {
@@ -30,7 +31,8 @@ TEST(ForecastDistance, IsAMonotoneMapOfTheBandOntoOffsetTau) {
     previous = m;
   }
   const double h = 1e-9;  // central difference of a smooth map: O(h^2 / band) ~ 1e-15
-  const double slope = (forecast_distance(tau - 0.5 * h, offset, tau) - forecast_distance(tau - 1.5 * h, offset, tau)) / h;
+  const double slope =
+      (forecast_distance(tau - 0.5 * h, offset, tau) - forecast_distance(tau - 1.5 * h, offset, tau)) / h;
   EXPECT_NEAR(slope, 1.0, 1e-5);
   // Deep points approach the offset from above (the fold layers stay ordered, never flattened to one value).
   EXPECT_GT(forecast_distance(-1e-3, offset, tau), forecast_distance(-2e-3, offset, tau));

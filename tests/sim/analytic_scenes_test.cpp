@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "weft/model/stability.hpp"
 #include "weft/scene/load.hpp"
 #include "weft/sim/stepper.hpp"
-#include "weft/model/stability.hpp"
 #include "weft/sim/world.hpp"
 
 namespace weft::sim {
@@ -111,11 +111,12 @@ double incline_travel(double degrees, int frames = 13) {
   std::string json = R"({
     "frames": {"end": FRAMES, "fps": 24}, "gravity": [0, -9.81, 0],
     "cloths": [{"name": "patch", "mesh": {"grid": {"size": [0.2, 0.2], "resolution": [5, 5]}},
-                "transform": {"translate": [)" + std::to_string(lift.x()) + ", " + std::to_string(lift.y()) +
-                           R"(, 0], "rotate": [0, 0, )" + r + R"(]},
+                "transform": {"translate": [)" +
+                     std::to_string(lift.x()) + ", " + std::to_string(lift.y()) + R"(, 0], "rotate": [0, 0, )" + r +
+                     R"(]},
                 "material": {"preset": "cotton", "thickness": 3e-4}}],
-    "obstacles": [{"name": "slope", "shape": {"plane": {}}, "transform": {"rotate": [0, 0, )" + r +
-                           R"(]}, "friction": 0.4}]})";
+    "obstacles": [{"name": "slope", "shape": {"plane": {}}, "transform": {"rotate": [0, 0, )" +
+                     r + R"(]}, "friction": 0.4}]})";
   const scene::Scene s = scene_from(json.replace(json.find("FRAMES"), 6, std::to_string(frames)));
   World world(s);
   Stepper stepper(world);

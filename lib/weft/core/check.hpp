@@ -26,17 +26,16 @@ template <class A, class B>
 
 }  // namespace weft
 
-#define WEFT_CHECK(cond) \
-  do { \
+#define WEFT_CHECK(cond)                                                  \
+  do {                                                                    \
     if (!(cond)) ::weft::detail::check_failed(#cond, __FILE__, __LINE__); \
   } while (0)
 
-#define WEFT_CHECK_OP(a, op, b) \
-  do { \
-    const auto& weft_a_ = (a); \
-    const auto& weft_b_ = (b); \
-    if (!(weft_a_ op weft_b_)) \
-      ::weft::detail::check_failed(#a " " #op " " #b, weft_a_, weft_b_, __FILE__, __LINE__); \
+#define WEFT_CHECK_OP(a, op, b)                                                                                       \
+  do {                                                                                                                \
+    const auto& weft_a_ = (a);                                                                                        \
+    const auto& weft_b_ = (b);                                                                                        \
+    if (!(weft_a_ op weft_b_)) ::weft::detail::check_failed(#a " " #op " " #b, weft_a_, weft_b_, __FILE__, __LINE__); \
   } while (0)
 #define WEFT_CHECK_EQ(a, b) WEFT_CHECK_OP(a, ==, b)
 #define WEFT_CHECK_LT(a, b) WEFT_CHECK_OP(a, <, b)

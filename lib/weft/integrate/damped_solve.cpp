@@ -1,9 +1,10 @@
 #include "weft/integrate/damped_solve.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <tbb/parallel_for.h>
 
 namespace weft::integrate {
 namespace {
@@ -37,8 +38,7 @@ std::array<double, K> sweep_colors(const std::vector<std::vector<int>>& groups, 
   std::array<double, K> total{};
   for (size_t c = 0; c < groups.size(); ++c) {
     const std::vector<int>& group = groups[is_reverse ? groups.size() - 1 - c : c];
-    const std::array<double, K> sum =
-        for_each_vertex_sum<K>(int(group.size()), [&](int k) { return body(group[k]); });
+    const std::array<double, K> sum = for_each_vertex_sum<K>(int(group.size()), [&](int k) { return body(group[k]); });
     for (int j = 0; j < K; ++j) total[j] += sum[j];
   }
   return total;
@@ -46,10 +46,9 @@ std::array<double, K> sweep_colors(const std::vector<std::vector<int>>& groups, 
 
 }  // namespace
 
-SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces& forces, double h,
-                             const Vec3s& v_in, const Vec3s& f_explicit, const Vec3& gravity,
-                             const Vec3s& pinned_velocity, double tolerance, int max_iterations,
-                             SolveWorkspace& w, Vec3s& warm_start, Vec3s& v_out) {
+SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces& forces, double h, const Vec3s& v_in,
+                             const Vec3s& f_explicit, const Vec3& gravity, const Vec3s& pinned_velocity,
+                             double tolerance, int max_iterations, SolveWorkspace& w, Vec3s& warm_start, Vec3s& v_out) {
   const int n = s.vertex_count;
   SolveReport report;
   for (Vec3s* v : {&w.b, &w.r, &w.z, &w.p, &w.t, &w.u, &w.y, &w.c, &v_out}) v->resize(n);
@@ -60,8 +59,8 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
   w.inverse.resize(n);
   tbb::parallel_for(0, n, [&](int i) {
     w.b[i] = s.mass[i] * v_in[i] + h * (f_explicit[i] + s.mass[i] * gravity);
-    v_out[i] = s.is_pinned[i] ? pinned_velocity[i]
-                              : Vec3(w.b[i] / s.mass[i] + (is_warm ? warm_start[i] : Vec3::Zero()));
+    v_out[i] =
+        s.is_pinned[i] ? pinned_velocity[i] : Vec3(w.b[i] / s.mass[i] + (is_warm ? warm_start[i] : Vec3::Zero()));
     w.inverse[i] = s.is_pinned[i] ? Mat3::Zero() : Mat3((s.mass[i] * Mat3::Identity() + h * d.diagonal(i)).inverse());
     w.r[i] = w.z[i] = w.p[i] = w.t[i] = w.u[i] = w.y[i] = w.c[i] = Vec3::Zero();
   });
@@ -118,9 +117,8 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
   report.relative_residual = b_sq > 0.0 ? std::sqrt(std::max(rz, 0.0) / b_sq) : 0.0;
   report.is_converged = std::sqrt(std::max(rz, 0.0)) <= target || b_sq == 0.0;
   warm_start.resize(n);
-  tbb::parallel_for(0, n, [&](int i) {
-    warm_start[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(v_out[i] - w.b[i] / s.mass[i]);
-  });
+  tbb::parallel_for(
+      0, n, [&](int i) { warm_start[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(v_out[i] - w.b[i] / s.mass[i]); });
   return report;
 }
 

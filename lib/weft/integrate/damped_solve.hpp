@@ -27,7 +27,7 @@ struct SolveWorkspace {
 /// the norm of the preconditioner, is at most `tolerance` times the right-hand side.
 SolveReport damped_half_step(const model::ClothSystem& system, model::InternalForces& forces, double h,
                              const Vec3s& v_in, const Vec3s& f_explicit, const Vec3& gravity,
-                             const Vec3s& pinned_velocity, double tolerance, int max_iterations,
-                             SolveWorkspace& work, Vec3s& warm_start, Vec3s& v_out);
+                             const Vec3s& pinned_velocity, double tolerance, int max_iterations, SolveWorkspace& work,
+                             Vec3s& warm_start, Vec3s& v_out);
 
 }  // namespace weft::integrate

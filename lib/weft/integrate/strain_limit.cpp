@@ -1,9 +1,10 @@
 #include "weft/integrate/strain_limit.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <tbb/parallel_for.h>
 
 namespace weft::integrate {
 

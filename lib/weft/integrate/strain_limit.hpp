@@ -15,8 +15,8 @@ struct StrainReport {
 /// nonzero `contact_normal` (#V, unit or zero; may be empty) keeps no correction into its obstacle: the
 /// obstacle takes that reaction. Stops after `max_sweeps`; the report says what is left. Vertices whose
 /// velocity changed are flagged in `touched` (#V; flags are only set, never cleared).
-StrainReport limit_strain(const model::ClothSystem& system, const Vec3s& x, double dt, double limit,
-                          int max_sweeps, const Vec3s& contact_normal, std::vector<char>& touched, Vec3s& v);
+StrainReport limit_strain(const model::ClothSystem& system, const Vec3s& x, double dt, double limit, int max_sweeps,
+                          const Vec3s& contact_normal, std::vector<char>& touched, Vec3s& v);
 
 /// Largest |L / L0 - 1| over the edges at positions x.
 double max_edge_strain(const model::ClothSystem& system, const Vec3s& x);

@@ -6,8 +6,8 @@ namespace weft::model {
 
 /// The dihedral angle of a hinge and its bending modes u_i = d theta / d x_i (Bridson et al. 2003, Sec. 5).
 struct HingeModes {
-  double sin_half = 0.0;    ///< sin(theta / 2), theta the signed dihedral angle (rad, 0 when flat)
-  std::array<Vec3, 4> u;    ///< 1/m, gradient of theta with respect to x1, x2, x3, x4
+  double sin_half = 0.0;       ///< sin(theta / 2), theta the signed dihedral angle (rad, 0 when flat)
+  std::array<Vec3, 4> u;       ///< 1/m, gradient of theta with respect to x1, x2, x3, x4
   bool is_degenerate = false;  ///< a wing has (near) zero area: no bending force
 };
 

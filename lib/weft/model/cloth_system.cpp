@@ -13,19 +13,16 @@ namespace weft::model {
 namespace {
 
 struct HalfEdge {
-  int lo, hi;      // vertex indices, lo < hi
-  int tri;         // triangle index (global)
-  int opposite;    // the third vertex
-  bool is_forward; // the triangle's winding runs lo -> hi
-  bool operator<(const HalfEdge& o) const {
-    return std::tie(lo, hi, tri) < std::tie(o.lo, o.hi, o.tri);
-  }
+  int lo, hi;       // vertex indices, lo < hi
+  int tri;          // triangle index (global)
+  int opposite;     // the third vertex
+  bool is_forward;  // the triangle's winding runs lo -> hi
+  bool operator<(const HalfEdge& o) const { return std::tie(lo, hi, tri) < std::tie(o.lo, o.hi, o.tri); }
 };
 
 // Rest state of a triangle in its warp/weft frame: the warp axis is the cloth's warp direction projected
 // onto the triangle, so the stretch constants act along the fabric's threads.
-TriangleRest triangle_rest(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& warp,
-                           const scene::Material& m) {
+TriangleRest triangle_rest(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& warp, const scene::Material& m) {
   const Vec3 e1 = x1 - x0, e2 = x2 - x0;
   const Vec3 n = e1.cross(e2).normalized();
   Vec3 u = warp - warp.dot(n) * n;
@@ -67,8 +64,7 @@ ClothSystem build_cloth_system(const std::vector<scene::Cloth>& cloths) {
   std::vector<int> cloth_of_triangle;
   for (size_t ci = 0; ci < cloths.size(); ++ci) {
     const scene::Cloth& c = cloths[ci];
-    ClothRange range{c.name, s.vertex_count, int(c.positions.size()), int(s.triangles.size()),
-                     int(c.triangles.size())};
+    ClothRange range{c.name, s.vertex_count, int(c.positions.size()), int(s.triangles.size()), int(c.triangles.size())};
     s.cloths.push_back(range);
     for (const Vec3& x : c.positions) {
       s.rest.push_back(x);

@@ -11,11 +11,11 @@ namespace weft::model {
 
 /// A triangle's rest state and membrane constants (Green strain, St Venant-Kirchhoff-style orthotropic).
 struct TriangleRest {
-  Mat2 dm_inv;          ///< inverse of the rest edge matrix in the material (warp, weft) frame, 1/m
-  double area = 0.0;    ///< m^2
-  double k_stretch = 0; ///< N/m
-  double k_shear = 0;   ///< N/m
-  double damping = 0;   ///< s, Kelvin-Voigt time constant
+  Mat2 dm_inv;           ///< inverse of the rest edge matrix in the material (warp, weft) frame, 1/m
+  double area = 0.0;     ///< m^2
+  double k_stretch = 0;  ///< N/m
+  double k_shear = 0;    ///< N/m
+  double damping = 0;    ///< s, Kelvin-Voigt time constant
 };
 
 /// A hinge of two triangles (x1, x3, x4) and (x2, x4, x3) around the shared edge x3-x4 (Bridson 2003).
@@ -45,20 +45,20 @@ struct ClothRange {
 
 struct ClothSystem {
   int vertex_count = 0;
-  Vec3s rest;                         ///< #V x 3, m, rest = initial positions
-  std::vector<double> mass;           ///< #V, kg, lumped (density * area / 3 per triangle)
-  std::vector<double> thickness;      ///< #V, m, contact offset of the vertex's cloth
-  std::vector<double> friction;       ///< #V, Coulomb coefficient of the vertex's cloth
-  Tris triangles;                     ///< global vertex indices
+  Vec3s rest;                     ///< #V x 3, m, rest = initial positions
+  std::vector<double> mass;       ///< #V, kg, lumped (density * area / 3 per triangle)
+  std::vector<double> thickness;  ///< #V, m, contact offset of the vertex's cloth
+  std::vector<double> friction;   ///< #V, Coulomb coefficient of the vertex's cloth
+  Tris triangles;                 ///< global vertex indices
   std::vector<TriangleRest> tri_rest;
   std::vector<Hinge> hinges;
   std::vector<Edge> edges;
   std::vector<std::vector<int>> edge_colors;  ///< edges grouped so no two in a group share a vertex
   std::vector<ClothRange> cloths;
-  Incidence tri_incidence;            ///< corners of triangles
-  Incidence hinge_incidence;          ///< corners of hinges
-  std::vector<char> is_pinned;        ///< #V
-  double shortest_edge = 0.0;         ///< m
+  Incidence tri_incidence;      ///< corners of triangles
+  Incidence hinge_incidence;    ///< corners of hinges
+  std::vector<char> is_pinned;  ///< #V
+  double shortest_edge = 0.0;   ///< m
 };
 
 /// Builds the system from resolved scene cloths. Throws InputError for meshes weft cannot simulate

@@ -1,9 +1,10 @@
 #include "weft/model/damping_matrix.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <map>
 #include <utility>
-#include <tbb/parallel_for.h>
 
 namespace weft::model {
 namespace {
@@ -53,7 +54,8 @@ DampingMatrix::DampingMatrix(const ClothSystem& s) : system_(s) {
     std::sort(rows[i].begin(), rows[i].end(), [&](const Neighbour& x, const Neighbour& y) {
       return std::make_pair(color[x.vertex], x.vertex) < std::make_pair(color[y.vertex], y.vertex);
     });
-    row_split_[i] = int(std::count_if(rows[i].begin(), rows[i].end(), [&](const Neighbour& q) { return color[q.vertex] < color[i]; }));
+    row_split_[i] = int(
+        std::count_if(rows[i].begin(), rows[i].end(), [&](const Neighbour& q) { return color[q.vertex] < color[i]; }));
   }
   flatten(rows, row_start_, row_);
   for (int i = 0; i < n; ++i) row_split_[i] += row_start_[i];

@@ -43,13 +43,13 @@ class DampingMatrix {
     Vec3 sum = Vec3::Zero();
     for (int k = begin; k < end; ++k) {
       const Neighbour& n = row_[k];
-      sum.noalias() += n.is_first ? Vec3(edge_block_[n.edge] * v[n.vertex])
-                                  : Vec3(edge_block_[n.edge].transpose() * v[n.vertex]);
+      sum.noalias() +=
+          n.is_first ? Vec3(edge_block_[n.edge] * v[n.vertex]) : Vec3(edge_block_[n.edge].transpose() * v[n.vertex]);
     }
     return sum;
   }
   struct Neighbour {
-    int vertex;     // the other end of the edge
+    int vertex;  // the other end of the edge
     int edge;
     bool is_first;  // this row's vertex is the edge's `a`: the block is D_ab, else its transpose
   };

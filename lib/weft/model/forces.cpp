@@ -1,7 +1,8 @@
 #include "weft/model/forces.hpp"
 
-#include <cmath>
 #include <tbb/parallel_for.h>
+
+#include <cmath>
 
 #include "weft/model/membrane.hpp"
 

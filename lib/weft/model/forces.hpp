@@ -32,17 +32,17 @@ class InternalForces {
   double energy(const Vec3s& x) const;
 
  private:
-  void gather(Vec3s& f) const;            // triangles and hinges
+  void gather(Vec3s& f) const;  // triangles and hinges
   void gather_triangles(Vec3s& f) const;
   void gather_hinges(Vec3s& f) const;
   void gather_into(Vec3s& f, bool has_triangles, bool has_hinges) const;  // per-vertex sums in slot order
 
   const ClothSystem& system_;
-  std::vector<Mat32> deformation_;            // per triangle, at the linearisation positions
-  std::vector<HingeModes> modes_;             // per hinge, at the linearisation positions
-  Vec3s tri_force_;    // 3 per triangle, indexed by incidence slot
-  Vec3s hinge_force_;  // 4 per hinge, indexed by incidence slot
-  DampingMatrix damping_matrix_;  // assembled on first use after elastic()
+  std::vector<Mat32> deformation_;  // per triangle, at the linearisation positions
+  std::vector<HingeModes> modes_;   // per hinge, at the linearisation positions
+  Vec3s tri_force_;                 // 3 per triangle, indexed by incidence slot
+  Vec3s hinge_force_;               // 4 per hinge, indexed by incidence slot
+  DampingMatrix damping_matrix_;    // assembled on first use after elastic()
   bool is_assembled_ = false;
 };
 

@@ -36,8 +36,7 @@ Mat32 deformation_gradient(const TriangleRest& t, const Vec3& x0, const Vec3& x1
 double membrane_energy(const TriangleRest& t, const Vec3& x0, const Vec3& x1, const Vec3& x2) {
   const Mat32 f = deformation_gradient(t, x0, x1, x2);
   const Mat2 g = 0.5 * (f.transpose() * f - Mat2::Identity());
-  return t.area * (0.5 * t.k_stretch * (g(0, 0) * g(0, 0) + g(1, 1) * g(1, 1)) +
-                   2.0 * t.k_shear * g(0, 1) * g(0, 1));
+  return t.area * (0.5 * t.k_stretch * (g(0, 0) * g(0, 0) + g(1, 1) * g(1, 1)) + 2.0 * t.k_shear * g(0, 1) * g(0, 1));
 }
 
 Mat32 membrane_forces(const TriangleRest& t, const Vec3& x0, const Vec3& x1, const Vec3& x2, Vec3* f) {
@@ -47,8 +46,8 @@ Mat32 membrane_forces(const TriangleRest& t, const Vec3& x0, const Vec3& x1, con
   return def;
 }
 
-void membrane_damping_forces(const TriangleRest& t, const Mat32& F, const Vec3& v0, const Vec3& v1,
-                             const Vec3& v2, Vec3* f) {
+void membrane_damping_forces(const TriangleRest& t, const Mat32& F, const Vec3& v0, const Vec3& v1, const Vec3& v2,
+                             Vec3* f) {
   const Mat32 f_dot = edge_matrix(v0, v1, v2) * t.dm_inv;
   const Mat2 g_dot = 0.5 * (f_dot.transpose() * F + F.transpose() * f_dot);
   scatter(t, F * (t.damping * stress(t, g_dot)), f);

@@ -22,8 +22,8 @@ Mat32 membrane_forces(const TriangleRest& t, const Vec3& x0, const Vec3& x1, con
 /// Damping forces on the corners, N, for corner velocities v (m/s) at deformation gradient F.
 /// Linear in v and the negative gradient of the Rayleigh dissipation, so the damping matrix is
 /// symmetric positive semi-definite (what the implicit solve needs).
-void membrane_damping_forces(const TriangleRest& t, const Mat32& F, const Vec3& v0, const Vec3& v1,
-                             const Vec3& v2, Vec3* f);
+void membrane_damping_forces(const TriangleRest& t, const Mat32& F, const Vec3& v0, const Vec3& v1, const Vec3& v2,
+                             Vec3* f);
 
 /// The diagonal 3x3 blocks D_aa (N s/m) of the damping matrix of one triangle at deformation gradient F, so
 /// that corner a's damping force is -sum_b D_ab v_b: D_ab = A tau F K_ab F^T with K_ab from the stiffness

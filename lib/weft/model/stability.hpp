@@ -12,10 +12,10 @@ double max_elastic_frequency(const ClothSystem& system, InternalForces& forces);
 
 /// What limits the step of the Bridson et al. 2003 scheme with membrane damping implicit.
 struct StabilityLimits {
-  double membrane_frequency = 0.0;  ///< rad/s, largest of the membrane forces alone, at rest
-  double bending_frequency = 0.0;   ///< rad/s, largest of the bending forces alone, at rest
-  double damping_time = 0.0;        ///< s, smallest membrane Kelvin-Voigt time constant
-  double bending_damping_rate = 0.0;///< 1/s, see max_bending_damping_rate
+  double membrane_frequency = 0.0;    ///< rad/s, largest of the membrane forces alone, at rest
+  double bending_frequency = 0.0;     ///< rad/s, largest of the bending forces alone, at rest
+  double damping_time = 0.0;          ///< s, smallest membrane Kelvin-Voigt time constant
+  double bending_damping_rate = 0.0;  ///< 1/s, see max_bending_damping_rate
 };
 
 /// Measures the limits of a system (two power iterations and a pass over the hinges).

@@ -11,9 +11,9 @@ namespace weft::obstacle {
 
 /// What the contact stage needs at one point and time.
 struct Sample {
-  double phi = 0.0;             ///< signed distance, m; negative inside
-  Vec3 normal = Vec3::UnitY();  ///< unit outward normal, grad phi
-  Vec3 velocity = Vec3::Zero(); ///< m/s, velocity of the obstacle's material point nearest x
+  double phi = 0.0;              ///< signed distance, m; negative inside
+  Vec3 normal = Vec3::UnitY();   ///< unit outward normal, grad phi
+  Vec3 velocity = Vec3::Zero();  ///< m/s, velocity of the obstacle's material point nearest x
 };
 
 class Obstacle {

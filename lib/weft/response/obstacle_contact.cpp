@@ -1,10 +1,11 @@
 #include "weft/response/obstacle_contact.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <tbb/parallel_for.h>
 
 namespace weft::response {
 
@@ -22,8 +23,8 @@ double forecast_distance(double phi, double offset, double tau) {
 }
 
 ContactReport respond_to_obstacles(const model::ClothSystem& s, const obstacle::Obstacles& obstacles,
-                                   const std::vector<ContactSettings>& settings, const Vec3s& x, double t1,
-                                   double dt, const std::vector<char>& only, ContactMemory& memory, Vec3s& v) {
+                                   const std::vector<ContactSettings>& settings, const Vec3s& x, double t1, double dt,
+                                   const std::vector<char>& only, ContactMemory& memory, Vec3s& v) {
   const size_t n_obstacles = obstacles.size();
   std::atomic<int> contacts{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, s.vertex_count, 256), [&](const tbb::blocked_range<int>& r) {

@@ -15,10 +15,8 @@ struct ContactSettings {
 };
 
 struct ContactReport {
-  int contacts = 0;             ///< vertex-obstacle pairs whose velocity was changed in this pass
+  int contacts = 0;  ///< vertex-obstacle pairs whose velocity was changed in this pass
 };
-
-
 
 /// The monotone forecasting map (Bridson et al. 2003): phi in (-inf, tau] goes to [offset, tau],
 /// m(phi) = offset + (tau - offset) exp((phi - tau) / (tau - offset)); m(tau) = tau with slope 1, so
@@ -52,7 +50,7 @@ int unresolved_contacts(const ContactMemory& memory);
 /// ends the approach. `memory` (reset at the start of a step) is shared by the step's passes. Vertices are
 /// independent, so this runs in parallel. With `only` non-empty, just the vertices it flags are visited.
 ContactReport respond_to_obstacles(const model::ClothSystem& system, const obstacle::Obstacles& obstacles,
-                                   const std::vector<ContactSettings>& settings, const Vec3s& x, double t1,
-                                   double dt, const std::vector<char>& only, ContactMemory& memory, Vec3s& v);
+                                   const std::vector<ContactSettings>& settings, const Vec3s& x, double t1, double dt,
+                                   const std::vector<char>& only, ContactMemory& memory, Vec3s& v);
 
 }  // namespace weft::response

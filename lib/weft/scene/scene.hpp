@@ -33,44 +33,44 @@ struct Motion {
 };
 
 struct Solver {
-  double dt_max = 1.0 / 240.0;      ///< s, upper bound of the adaptive step
-  double dt_min = 1e-7;             ///< s, below this the run fails (exit 1)
-  double strain_limit = 0.1;        ///< max relative edge stretch or compression per step (Bridson 2002)
-  bool self_collision = false;      ///< cloth-cloth contact (not implemented in this version: error if true)
-  double cfl = 0.9;                 ///< safety factor on the elastic stability estimate, in (0, 1]
-  double max_step_displacement = 0; ///< m per step; 0 means half the shortest rest edge of the scene
-  double cg_tolerance = 1e-5;       ///< relative residual of the implicit damping solve
+  double dt_max = 1.0 / 240.0;       ///< s, upper bound of the adaptive step
+  double dt_min = 1e-7;              ///< s, below this the run fails (exit 1)
+  double strain_limit = 0.1;         ///< max relative edge stretch or compression per step (Bridson 2002)
+  bool self_collision = false;       ///< cloth-cloth contact (not implemented in this version: error if true)
+  double cfl = 0.9;                  ///< safety factor on the elastic stability estimate, in (0, 1]
+  double max_step_displacement = 0;  ///< m per step; 0 means half the shortest rest edge of the scene
+  double cg_tolerance = 1e-5;        ///< relative residual of the implicit damping solve
   int cg_max_iterations = 200;
-  int strain_iterations = 100;      ///< Gauss-Seidel sweeps of strain limiting per step
+  int strain_iterations = 100;  ///< Gauss-Seidel sweeps of strain limiting per step
 };
 
 /// Cloth material, SI. Presets fill these from ../shared/materials/measured-fabrics.csv.
 struct Material {
-  std::string preset;               ///< name of the preset used, empty if none
-  double density = 0.0;             ///< kg/m^2 (areal)
-  double stretch_stiffness = 0.0;   ///< N/m, membrane stiffness E * thickness along warp and weft
-  double shear_stiffness = 0.0;     ///< N/m, in-plane shear stiffness
-  double bending_stiffness = 0.0;   ///< N*m, bending rigidity B
-  double damping = 0.0;             ///< s, Kelvin-Voigt time constant (viscous stress = damping * stiffness * strain rate)
-  double friction = 0.0;            ///< Coulomb coefficient for contact with this cloth
-  double thickness = 0.0;           ///< m, contact offset from obstacles
+  std::string preset;              ///< name of the preset used, empty if none
+  double density = 0.0;            ///< kg/m^2 (areal)
+  double stretch_stiffness = 0.0;  ///< N/m, membrane stiffness E * thickness along warp and weft
+  double shear_stiffness = 0.0;    ///< N/m, in-plane shear stiffness
+  double bending_stiffness = 0.0;  ///< N*m, bending rigidity B
+  double damping = 0.0;    ///< s, Kelvin-Voigt time constant (viscous stress = damping * stiffness * strain rate)
+  double friction = 0.0;   ///< Coulomb coefficient for contact with this cloth
+  double thickness = 0.0;  ///< m, contact offset from obstacles
 };
 
 /// A set of cloth vertices held in place, optionally moved by keyframes.
 struct Pin {
-  std::string pointer;       ///< JSON pointer of this pin, for messages (e.g. /cloths/0/pins/1)
-  std::vector<int> vertices; ///< sorted, unique, non-empty
-  Motion motion;             ///< offsets about the rest centroid of `vertices`
+  std::string pointer;        ///< JSON pointer of this pin, for messages (e.g. /cloths/0/pins/1)
+  std::vector<int> vertices;  ///< sorted, unique, non-empty
+  Motion motion;              ///< offsets about the rest centroid of `vertices`
 };
 
 /// A cloth: resolved triangle mesh in world space at frame start.
 struct Cloth {
   std::string name;
-  std::string pointer;       ///< e.g. /cloths/0
-  std::string source;        ///< "grid 64x64" or the mesh file path, for the plan and messages
-  Vec3s positions;           ///< #V x 3, metres, world space, rest and initial state
-  Tris triangles;            ///< #F x 3, counter-clockwise seen from the side the normal points to
-  Vec3 warp_direction = Vec3::UnitX(); ///< world direction of the material's warp axis (local +x)
+  std::string pointer;                  ///< e.g. /cloths/0
+  std::string source;                   ///< "grid 64x64" or the mesh file path, for the plan and messages
+  Vec3s positions;                      ///< #V x 3, metres, world space, rest and initial state
+  Tris triangles;                       ///< #F x 3, counter-clockwise seen from the side the normal points to
+  Vec3 warp_direction = Vec3::UnitX();  ///< world direction of the material's warp axis (local +x)
   Material material;
   std::vector<Pin> pins;
 };
@@ -78,8 +78,8 @@ struct Cloth {
 struct Shape {
   enum class Kind { kPlane, kSphere, kBox };
   Kind kind = Kind::kPlane;
-  double radius = 0.0;             ///< m, sphere
-  Vec3 size = Vec3::Zero();        ///< m, box edge lengths (full size, centred at the origin)
+  double radius = 0.0;       ///< m, sphere
+  Vec3 size = Vec3::Zero();  ///< m, box edge lengths (full size, centred at the origin)
 };
 
 /// A rigid obstacle: `shape` in local coordinates, placed by `placement` (scale applied to the shape
@@ -95,13 +95,13 @@ struct Obstacle {
 };
 
 struct Output {
-  std::string dir;           ///< relative to the current directory
-  bool hdf5 = true;          ///< <dir>/cache.h5
-  bool obj = false;          ///< <dir>/obj/<cloth>.<frame>.obj
+  std::string dir;   ///< relative to the current directory
+  bool hdf5 = true;  ///< <dir>/cache.h5
+  bool obj = false;  ///< <dir>/obj/<cloth>.<frame>.obj
 };
 
 struct Scene {
-  std::string path;          ///< the scene file as given
+  std::string path;  ///< the scene file as given
   Frames frames;
   Vec3 gravity = Vec3(0.0, -9.81, 0.0);  ///< m/s^2
   Solver solver;

@@ -30,11 +30,11 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
 
   const bool has_obstacles = !scene.obstacles.empty();
   p.stages = {
-      {"modelling", true, "membrane stretch/shear on " + std::to_string(p.triangles) + " triangles, bending on " +
-                              std::to_string(p.hinges) + " hinges, gravity"},
+      {"modelling", true,
+       "membrane stretch/shear on " + std::to_string(p.triangles) + " triangles, bending on " +
+           std::to_string(p.hinges) + " hinges, gravity"},
       {"time integration", true, "Bridson 2003: explicit elastic, implicit damping (CG), adaptive dt"},
-      {"pins", p.pinned > 0,
-       p.pinned > 0 ? std::to_string(p.pinned) + " pinned vertices" : "left out: no pins"},
+      {"pins", p.pinned > 0, p.pinned > 0 ? std::to_string(p.pinned) + " pinned vertices" : "left out: no pins"},
       {"strain limiting", true, "edges within " + percent(scene.solver.strain_limit) + " of rest length per step"},
       {"obstacle contact", has_obstacles,
        has_obstacles ? std::to_string(scene.obstacles.size()) + " analytic obstacles, forecasting + Coulomb friction"
@@ -42,7 +42,8 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
       {"character SDF", false, "left out: no mesh obstacles"},
       {"self-collision", false, "left out: solver.self_collision is false"},
       {"hdf5 cache", scene.output.hdf5, scene.output.hdf5 ? "cache.h5" : "left out: output.hdf5 is false"},
-      {"obj sequence", scene.output.obj, scene.output.obj ? "obj/<cloth>.<frame>.obj" : "left out: output.obj is false"},
+      {"obj sequence", scene.output.obj,
+       scene.output.obj ? "obj/<cloth>.<frame>.obj" : "left out: output.obj is false"},
   };
   if (scene.output.hdf5) p.outputs.push_back(dir + "/cache.h5");
   if (scene.output.obj) p.outputs.push_back(dir + "/obj/");

@@ -18,10 +18,10 @@ struct Plan {
   std::vector<PlanStage> stages;
   int vertices = 0, triangles = 0, edges = 0, hinges = 0, pinned = 0;
   int frames = 0;
-  double stable_dt = 0.0;             ///< s
-  double dt = 0.0;                    ///< s, the largest step the solver will take
-  double substeps_per_frame = 0.0;    ///< estimate at that dt (contacts may halve it)
-  std::vector<std::string> outputs;   ///< files the run will write
+  double stable_dt = 0.0;            ///< s
+  double dt = 0.0;                   ///< s, the largest step the solver will take
+  double substeps_per_frame = 0.0;   ///< estimate at that dt (contacts may halve it)
+  std::vector<std::string> outputs;  ///< files the run will write
 };
 
 Plan make_plan(const scene::Scene& scene, const World& world, const std::string& output_dir);

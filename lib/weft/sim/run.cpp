@@ -51,7 +51,8 @@ class FrameWriter {
     }
     if (scene_.output.obj)
       for (size_t c = 0; c < per_cloth.size(); ++c)
-        cache::write_obj(cache::obj_frame_path(dir_, topologies_[c].name, frame), per_cloth[c], topologies_[c].triangles);
+        cache::write_obj(cache::obj_frame_path(dir_, topologies_[c].name, frame), per_cloth[c],
+                         topologies_[c].triangles);
   }
 
   void close() {

@@ -20,7 +20,7 @@ struct RunResult {
   int frames_written = 0;
   long long substeps = 0;
   double wall_seconds = 0.0;
-  std::string quality_message;         ///< the first failing frame, when exit_code is kQualityCheckFailed
+  std::string quality_message;  ///< the first failing frame, when exit_code is kQualityCheckFailed
 };
 
 /// Called after each written frame, for progress output.

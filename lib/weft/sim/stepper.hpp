@@ -6,9 +6,9 @@
 namespace weft::sim {
 
 struct AdvanceReport {
-  int substeps = 0;       ///< accepted steps
-  int rejections = 0;     ///< rejected steps (each halved dt)
-  double dt_smallest = 0; ///< s
+  int substeps = 0;        ///< accepted steps
+  int rejections = 0;      ///< rejected steps (each halved dt)
+  double dt_smallest = 0;  ///< s
   int cg_iterations = 0;
 };
 

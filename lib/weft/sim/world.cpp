@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "weft/core/error.hpp"
-
 #include "weft/integrate/damped_solve.hpp"
 #include "weft/integrate/strain_limit.hpp"
 #include "weft/model/stability.hpp"
@@ -104,8 +103,9 @@ StepReport World::step(double t1) {
   // Predict: elastic forces and bending damping at x_n explicitly, membrane damping implicitly
   // (Bridson et al. 2003, Sec. 4, step 1).
   Vec3s f_explicit = explicit_forces(state_.v);
-  const integrate::SolveReport first = integrate::damped_half_step(
-      system_, forces_, h, state_.v, f_explicit, gravity_, pin_half, solver_.cg_tolerance, solver_.cg_max_iterations, solve_work_, warm_start_, v_half);
+  const integrate::SolveReport first =
+      integrate::damped_half_step(system_, forces_, h, state_.v, f_explicit, gravity_, pin_half, solver_.cg_tolerance,
+                                  solver_.cg_max_iterations, solve_work_, warm_start_, v_half);
   // Respond: obstacle contacts with interface forecasting, and strain limiting, alternated until neither
   // changes the other's result; the last word is non-penetration (step 2).
   response::ContactReport contact;
@@ -130,8 +130,9 @@ StepReport World::step(double t1) {
   // Correct: elastic forces at x_{n+1}, damping implicit again (step 4).
   forces_.elastic(state_.x, f_elastic_);
   f_explicit = explicit_forces(v_half);
-  const integrate::SolveReport second = integrate::damped_half_step(
-      system_, forces_, h, v_half, f_explicit, gravity_, pin_end, solver_.cg_tolerance, solver_.cg_max_iterations, solve_work_, warm_start_, v_end);
+  const integrate::SolveReport second =
+      integrate::damped_half_step(system_, forces_, h, v_half, f_explicit, gravity_, pin_end, solver_.cg_tolerance,
+                                  solver_.cg_max_iterations, solve_work_, warm_start_, v_end);
   state_.v = std::move(v_end);
   report.cg_iterations = first.iterations + second.iterations;
   report.max_strain = integrate::max_edge_strain(system_, state_.x);
@@ -152,8 +153,8 @@ StepReport World::step(double t1) {
   // 1% of the limit absorbs the last contact pass's small moves along the normal.
   if (report.failed_stage.empty() && report.max_strain > solver_.strain_limit * 1.01) {
     report.failed_stage = "strain limit";
-    report.detail = "max strain " + std::to_string(report.max_strain) + " over the limit " +
-                    std::to_string(solver_.strain_limit);
+    report.detail =
+        "max strain " + std::to_string(report.max_strain) + " over the limit " + std::to_string(solver_.strain_limit);
   }
   if (!report.failed_stage.empty()) {
     state_ = start;

@@ -16,15 +16,15 @@
 namespace weft::sim {
 
 struct State {
-  Vec3s x;          ///< #V x 3, m
-  Vec3s v;          ///< #V x 3, m/s
-  double t = 0.0;   ///< s since frame start
+  Vec3s x;         ///< #V x 3, m
+  Vec3s v;         ///< #V x 3, m/s
+  double t = 0.0;  ///< s since frame start
 };
 
 /// What one step did, or why it was rejected (the state is then the start-of-step state again).
 struct StepReport {
   bool is_accepted = false;
-  std::string failed_stage;   ///< "integrate", "strain limit", "obstacle contact" or "nan"
+  std::string failed_stage;  ///< "integrate", "strain limit", "obstacle contact" or "nan"
   std::string detail;
   int cg_iterations = 0;
   int contacts = 0;
@@ -33,7 +33,7 @@ struct StepReport {
 
 /// A pin group: vertices held at the rigid motion of their rest positions.
 struct PinTrack {
-  std::vector<int> vertices;   ///< global vertex indices
+  std::vector<int> vertices;  ///< global vertex indices
   obstacle::RigidMotion motion;
 };
 
@@ -70,7 +70,7 @@ class World {
   State state_;
   integrate::SolveWorkspace solve_work_;
   Vec3s warm_start_;  ///< damping correction of the last solve, the next solve's first guess
-  Vec3s f_elastic_;  ///< elastic forces at state_.x (the damping operator is linearised there too)
+  Vec3s f_elastic_;   ///< elastic forces at state_.x (the damping operator is linearised there too)
   double stable_dt_ = 0.0;
   double max_step_displacement_ = 0.0;
 };
