@@ -161,8 +161,7 @@ TEST(InternalForces, DampingDiagonalMatchesTheOperator) {
   InternalForces forces(s);
   Vec3s f, unit(s.vertex_count, Vec3::Zero()), fd;
   forces.elastic(x, f);
-  std::vector<Mat3> diagonal;
-  forces.damping_diagonal(diagonal);
+  const DampingMatrix& matrix = forces.damping_matrix();
   for (int v = 0; v < s.vertex_count; ++v) {
     for (int d = 0; d < 3; ++d) {
       unit[v] = Vec3::Unit(d);
@@ -170,7 +169,7 @@ TEST(InternalForces, DampingDiagonalMatchesTheOperator) {
       unit[v].setZero();
       // Column d of D_vv is minus the force at v for a unit velocity of v along d: equal to round-off.
       const Vec3 column = -fd[v];
-      EXPECT_LT((diagonal[v].col(d) - column).norm(), 1e-12 * (column.norm() + 1e-9)) << "vertex " << v;
+      EXPECT_LT((matrix.diagonal(v).col(d) - column).norm(), 1e-12 * (column.norm() + 1e-9)) << "vertex " << v;
     }
   }
 }
@@ -195,6 +194,28 @@ TEST(DampingMatrix, ColoursShareNoEdgeAndSplitRowsSumToTheProduct) {
     const Vec3 split = d.diagonal(i) * v[i] + d.lower_times(i, v) + d.upper_times(i, v);
     EXPECT_LT((split - dv[i]).norm(), 1e-12 * dv[i].norm() + 1e-15) << "vertex " << i;
   }
+}
+
+TEST(InternalForces, AssembledDampingMatchesTheElementFormula) {
+  // membrane_damping_forces is the definition (the Rayleigh dissipation's gradient per triangle); the
+  // assembled matrix must give the same forces, to round-off of the ~10-term sums.
+  const ClothSystem s = build_cloth_system({small_patch()});
+  const Vec3s x = perturbed(s.rest, 0.03, 51);
+  const Vec3s v = perturbed(Vec3s(s.vertex_count, Vec3::Zero()), 1.0, 52);
+  InternalForces forces(s);
+  Vec3s f, assembled;
+  forces.elastic(x, f);
+  forces.damping(v, assembled);
+  Vec3s element(s.vertex_count, Vec3::Zero());
+  for (size_t t = 0; t < s.triangles.size(); ++t) {
+    const Tri& tri = s.triangles[t];
+    const Mat32 def = deformation_gradient(s.tri_rest[t], x[tri[0]], x[tri[1]], x[tri[2]]);
+    Vec3 corner[3];
+    membrane_damping_forces(s.tri_rest[t], def, v[tri[0]], v[tri[1]], v[tri[2]], corner);
+    for (int k = 0; k < 3; ++k) element[tri[k]] += corner[k];
+  }
+  for (int i = 0; i < s.vertex_count; ++i)
+    EXPECT_LT((assembled[i] - element[i]).norm(), 1e-12 * (element[i].norm() + 1e-6)) << "vertex " << i;
 }
 
 TEST(BendingForces, AreTheNegativeEnergyGradient) {

@@ -10,7 +10,7 @@ namespace weft::model {
 namespace {
 
 // K_ab (N/m) with D_ab = A tau F K_ab F^T: the membrane stress of a unit strain rate pattern g_b, seen
-// through g_a (derivation in membrane.hpp, membrane_damping_diagonal).
+// through g_a: with F-dot = v_b g_b^T in membrane_damping_forces (membrane.hpp), f_a = -A tau F K_ab F^T v_b.
 Mat2 corner_stiffness(const TriangleRest& t, const Vec2& ga, const Vec2& gb) {
   Mat2 k;
   k << t.k_stretch * ga.x() * gb.x() + t.k_shear * ga.y() * gb.y(), t.k_shear * ga.y() * gb.x(),

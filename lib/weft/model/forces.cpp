@@ -63,8 +63,6 @@ void InternalForces::bending_damping(const Vec3s& v, Vec3s& f) {
   gather_hinges(f);
 }
 
-void InternalForces::gather_triangles(Vec3s& f) const { gather_into(f, true, false); }
-
 void InternalForces::gather_hinges(Vec3s& f) const { gather_into(f, false, true); }
 
 void InternalForces::gather(Vec3s& f) const { gather_into(f, true, true); }
@@ -88,13 +86,6 @@ const DampingMatrix& InternalForces::damping_matrix() {
   if (!is_assembled_) damping_matrix_.assemble(deformation_);
   is_assembled_ = true;
   return damping_matrix_;
-}
-
-void InternalForces::damping_diagonal(std::vector<Mat3>& diagonal) {
-  if (!is_assembled_) damping_matrix_.assemble(deformation_);
-  is_assembled_ = true;
-  diagonal.resize(system_.vertex_count);
-  for (int i = 0; i < system_.vertex_count; ++i) diagonal[i] = damping_matrix_.diagonal(i);
 }
 
 double InternalForces::energy(const Vec3s& x) const {

@@ -26,14 +26,11 @@ class InternalForces {
   void bending_damping(const Vec3s& v, Vec3s& f);
   /// The membrane damping matrix D assembled at the last elastic() positions (damping forces are -D v).
   const DampingMatrix& damping_matrix();
-  /// Per vertex, the diagonal 3x3 block of the membrane damping matrix D at the last elastic() positions.
-  void damping_diagonal(std::vector<Mat3>& diagonal);
   /// Total elastic energy at x, J (membrane + bending), for tests and diagnostics.
   double energy(const Vec3s& x) const;
 
  private:
   void gather(Vec3s& f) const;  // triangles and hinges
-  void gather_triangles(Vec3s& f) const;
   void gather_hinges(Vec3s& f) const;
   void gather_into(Vec3s& f, bool has_triangles, bool has_hinges) const;  // per-vertex sums in slot order
 

@@ -53,16 +53,4 @@ void membrane_damping_forces(const TriangleRest& t, const Mat32& F, const Vec3& 
   scatter(t, F * (t.damping * stress(t, g_dot)), f);
 }
 
-void membrane_damping_diagonal(const TriangleRest& t, const Mat32& F, Mat3* blocks) {
-  const Vec2 g1 = t.dm_inv.row(0).transpose(), g2 = t.dm_inv.row(1).transpose();
-  const Vec2 g[3] = {-(g1 + g2), g1, g2};
-  for (int a = 0; a < 3; ++a) {
-    const double x = g[a].x(), y = g[a].y();
-    Mat2 k;
-    k << t.k_stretch * x * x + t.k_shear * y * y, t.k_shear * x * y, t.k_shear * x * y,
-        t.k_shear * x * x + t.k_stretch * y * y;
-    blocks[a] = (t.area * t.damping) * (F * k * F.transpose());
-  }
-}
-
 }  // namespace weft::model

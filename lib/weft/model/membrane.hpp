@@ -25,9 +25,5 @@ Mat32 membrane_forces(const TriangleRest& t, const Vec3& x0, const Vec3& x1, con
 void membrane_damping_forces(const TriangleRest& t, const Mat32& F, const Vec3& v0, const Vec3& v1, const Vec3& v2,
                              Vec3* f);
 
-/// The diagonal 3x3 blocks D_aa (N s/m) of the damping matrix of one triangle at deformation gradient F, so
-/// that corner a's damping force is -sum_b D_ab v_b: D_ab = A tau F K_ab F^T with K_ab from the stiffness
-/// constants and the rest shape gradients g_a, g_b (rows of Dm^-1; g_0 = -g_1 - g_2).
-void membrane_damping_diagonal(const TriangleRest& t, const Mat32& F, Mat3* blocks);
 
 }  // namespace weft::model
