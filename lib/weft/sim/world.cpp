@@ -92,77 +92,82 @@ Vec3s World::explicit_forces(const Vec3s& v) {
 }
 
 StepReport World::step(double t1) {
-  StepReport report;
   const State start = state_;
   const Vec3s warm_start_at_start = warm_start_;
-  const double dt = t1 - state_.t, h = 0.5 * dt;
-  const int n = system_.vertex_count;
-  Vec3s pin_half(n, Vec3::Zero()), pin_end(n, Vec3::Zero()), v_half, v_end;
+  const double dt = t1 - state_.t;
+  Vec3s pin_half(system_.vertex_count, Vec3::Zero()), pin_end(system_.vertex_count, Vec3::Zero()), v_half;
   pin_velocities(state_.t, t1, pin_half, pin_end);
 
   // Predict: elastic forces and bending damping at x_n explicitly, membrane damping implicitly
   // (Bridson et al. 2003, Sec. 4, step 1).
-  Vec3s f_explicit = explicit_forces(state_.v);
-  const integrate::SolveReport first =
-      integrate::damped_half_step(system_, forces_, h, state_.v, f_explicit, gravity_, pin_half, solver_.cg_tolerance,
-                                  solver_.cg_max_iterations, solve_work_, warm_start_, v_half);
-  // Respond: obstacle contacts with interface forecasting, and strain limiting, alternated until neither
-  // changes the other's result; the last word is non-penetration (step 2).
-  response::ContactReport contact;
+  const integrate::SolveReport first = half_step(dt, state_.v, pin_half, v_half);
+  // Respond: obstacle contact with interface forecasting, alternated with strain limiting (step 2).
+  const int unresolved = respond_and_limit(t1, dt, v_half);
+  // Advance positions; the contact's position correction is not kept as velocity (step 3).
+  advance(t1, dt, v_half);
+  // Correct: elastic forces at x_{n+1}, membrane damping implicit again (step 4).
+  forces_.elastic(state_.x, f_elastic_);
+  const integrate::SolveReport second = half_step(dt, v_half, pin_end, state_.v);
+
+  StepReport report = judge(first, second, unresolved);
+  if (!report.is_accepted) {
+    state_ = start;
+    warm_start_ = warm_start_at_start;
+    forces_.elastic(state_.x, f_elastic_);
+  }
+  return report;
+}
+
+integrate::SolveReport World::half_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out) {
+  const Vec3s f_explicit = explicit_forces(v_in);
+  return integrate::damped_half_step(system_, forces_, 0.5 * dt, v_in, f_explicit, gravity_, pinned,
+                                     solver_.cg_tolerance, solver_.cg_max_iterations, solve_work_, warm_start_, v_out);
+}
+
+int World::respond_and_limit(double t1, double dt, Vec3s& v) {
+  const int n = system_.vertex_count;
   contact_memory_.reset(n, obstacles_.size());
   std::vector<char> everyone, touched;  // after the first round only what strain limiting moved
   for (int round = 0; round < kRespondRounds; ++round) {
-    contact = respond(t1, dt, round == 0 ? everyone : touched, v_half);
+    respond(t1, dt, round == 0 ? everyone : touched, v);
     touched.assign(n, 0);
-    const integrate::StrainReport strain =
-        integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations,
-                                contact_memory_.normal, touched, v_half);
+    const integrate::StrainReport strain = integrate::limit_strain(
+        system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, contact_memory_.normal, touched, v);
     if (strain.corrected_edges == 0) break;
-    if (round + 1 == kRespondRounds) contact = respond(t1, dt, touched, v_half);
+    if (round + 1 == kRespondRounds) respond(t1, dt, touched, v);  // the last word is non-penetration
   }
-  report.contacts = contact.contacts;
-  const int unresolved = obstacles_.empty() ? 0 : response::unresolved_contacts(contact_memory_);
-  // Advance positions (step 3).
-  for (int i = 0; i < n; ++i) state_.x[i] += dt * v_half[i];
+  return obstacles_.empty() ? 0 : response::unresolved_contacts(contact_memory_);
+}
+
+void World::advance(double t1, double dt, Vec3s& v) {
+  for (int i = 0; i < system_.vertex_count; ++i) state_.x[i] += dt * v[i];
   if (!obstacles_.empty())
-    for (int i = 0; i < n; ++i) v_half[i] -= contact_memory_.push[i];  // position correction is not velocity
+    for (int i = 0; i < system_.vertex_count; ++i) v[i] -= contact_memory_.push[i];
   state_.t = t1;
-  // Correct: elastic forces at x_{n+1}, damping implicit again (step 4).
-  forces_.elastic(state_.x, f_elastic_);
-  f_explicit = explicit_forces(v_half);
-  const integrate::SolveReport second =
-      integrate::damped_half_step(system_, forces_, h, v_half, f_explicit, gravity_, pin_end, solver_.cg_tolerance,
-                                  solver_.cg_max_iterations, solve_work_, warm_start_, v_end);
-  state_.v = std::move(v_end);
+}
+
+StepReport World::judge(const integrate::SolveReport& first, const integrate::SolveReport& second,
+                        int unresolved) const {
+  StepReport report;
   report.cg_iterations = first.iterations + second.iterations;
   report.max_strain = integrate::max_edge_strain(system_, state_.x);
-
   if (unresolved > 0) {
     report.failed_stage = "obstacle contact";
     report.detail = std::to_string(unresolved) + " vertices still inside an obstacle";
-  }
-  if (report.failed_stage.empty() && !(is_finite(state_.x) && is_finite(state_.v))) {
+  } else if (!(is_finite(state_.x) && is_finite(state_.v))) {
     report.failed_stage = "nan";
     report.detail = "non-finite positions or velocities";
-  }
-  if (report.failed_stage.empty() && !(first.is_converged && second.is_converged)) {
+  } else if (!(first.is_converged && second.is_converged)) {
     report.failed_stage = "integrate";
     report.detail = "damping solve did not converge (relative residual " +
                     std::to_string(std::max(first.relative_residual, second.relative_residual)) + ")";
-  }
-  // 1% of the limit absorbs the last contact pass's small moves along the normal.
-  if (report.failed_stage.empty() && report.max_strain > solver_.strain_limit * 1.01) {
+  } else if (report.max_strain > solver_.strain_limit * 1.01) {
+    // 1% of the limit absorbs the last contact pass's small moves along the normal.
     report.failed_stage = "strain limit";
     report.detail =
         "max strain " + std::to_string(report.max_strain) + " over the limit " + std::to_string(solver_.strain_limit);
   }
-  if (!report.failed_stage.empty()) {
-    state_ = start;
-    warm_start_ = warm_start_at_start;
-    forces_.elastic(state_.x, f_elastic_);
-    return report;
-  }
-  report.is_accepted = true;
+  report.is_accepted = report.failed_stage.empty();
   return report;
 }
 

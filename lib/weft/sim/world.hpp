@@ -27,7 +27,6 @@ struct StepReport {
   std::string failed_stage;  ///< "integrate", "strain limit", "obstacle contact" or "nan"
   std::string detail;
   int cg_iterations = 0;
-  int contacts = 0;
   double max_strain = 0.0;
 };
 
@@ -58,6 +57,11 @@ class World {
   void pin_velocities(double t0, double t1, Vec3s& v_half, Vec3s& v_end) const;
   response::ContactReport respond(double t1, double dt, const std::vector<char>& only, Vec3s& v);
   Vec3s explicit_forces(const Vec3s& v);  // elastic at state_.x plus bending damping at v
+  // The stages of step(), in order.
+  integrate::SolveReport half_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out);
+  int respond_and_limit(double t1, double dt, Vec3s& v);  // returns the vertices left inside an obstacle
+  void advance(double t1, double dt, Vec3s& v);
+  StepReport judge(const integrate::SolveReport& first, const integrate::SolveReport& second, int unresolved) const;
 
   model::ClothSystem system_;
   model::InternalForces forces_;
