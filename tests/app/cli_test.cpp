@@ -229,4 +229,60 @@ TEST(Cli, SameCacheWhateverTheThreadCount) {
   }
 }
 
+TEST(Cli, ClothFallsOnAMeshObstacleThroughItsDistanceField) {
+  // A closed 0.4 m cube as an OBJ file: the obstacle becomes an OpenVDB narrow-band SDF.
+  const fs::path dir = temp_dir();
+  write(dir / "cube.obj", R"(v -0.2 -0.2 -0.2
+v 0.2 -0.2 -0.2
+v 0.2 0.2 -0.2
+v -0.2 0.2 -0.2
+v -0.2 -0.2 0.2
+v 0.2 -0.2 0.2
+v 0.2 0.2 0.2
+v -0.2 0.2 0.2
+f 1 3 2
+f 1 4 3
+f 5 6 7
+f 5 7 8
+f 1 2 6
+f 1 6 5
+f 4 8 7
+f 4 7 3
+f 1 5 8
+f 1 8 4
+f 2 3 7
+f 2 7 6
+)");
+  const fs::path scene = write(dir / "s.json", R"({
+  "frames": {"end": 12, "fps": 24},
+  "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [0.6, 0.6], "resolution": [13, 13]}},
+              "transform": {"translate": [0, 0.3, 0]}, "material": {"preset": "cotton"}}],
+  "obstacles": [{"name": "cube", "shape": {"mesh": {"file": "cube.obj", "voxel_size": 0.005}}}],
+  "output": {"dir": "out", "hdf5": false}
+})");
+  const Result plan = run_weft("check " + scene.string());
+  ASSERT_EQ(plan.exit_code, 0) << plan.output;
+  EXPECT_NE(plan.output.find("run   mesh obstacle SDF"), std::string::npos) << plan.output;
+  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
+  const nlohmann::json& last = log["frames"].back();
+  // The sheet has landed on the top face (y = 0.2): its lowest vertex is within the band, none inside.
+  EXPECT_EQ(last["penetrating_vertices"], 0);
+  EXPECT_GE(last["min_obstacle_distance"].get<double>(), 0.0);
+  EXPECT_LT(last["min_obstacle_distance"].get<double>(), 0.01);
+}
+
+TEST(Cli, MissingObstacleMeshIsAnIoErrorNamingThePointer) {
+  const fs::path dir = temp_dir();
+  const fs::path scene = write(dir / "s.json", R"({
+  "frames": {"end": 2},
+  "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [0.6, 0.6], "resolution": [4, 4]}}, "material": {"preset": "cotton"}}],
+  "obstacles": [{"name": "body", "shape": {"mesh": {"file": "nobody.obj"}}}]
+})");
+  const Result r = run_weft("check " + scene.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("/obstacles/0/shape/mesh/file"), std::string::npos) << r.output;
+}
+
 }  // namespace

@@ -302,7 +302,7 @@ TEST(SceneErrors, ShapeNeedsExactlyOneKind) {
   "obstacles": [{"name": "o", "shape": {"sphere": {"radius": 1}, "box": {"size": [1, 1, 1]}}}]
 })";
   EXPECT_EQ(input_error(text),
-            "scenes/x.json:4:40: /obstacles/0/shape: expected exactly one of 'sphere', 'plane' or 'box', got "
+            "scenes/x.json:4:40: /obstacles/0/shape: expected exactly one of 'sphere', 'plane', 'box' or 'mesh', got "
             "'sphere' and 'box'");
 }
 

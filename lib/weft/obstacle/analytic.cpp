@@ -47,6 +47,8 @@ LocalDistance shape_distance(const scene::Shape& shape, const Vec3& x) {
       return sphere_distance(x, shape.radius);
     case scene::Shape::Kind::kBox:
       return box_distance(x, shape.size);
+    case scene::Shape::Kind::kMesh:
+      break;  // not analytic: make_obstacles builds an SdfObstacle
   }
   WEFT_CHECK(!"unknown scene::Shape::Kind");
   return {};

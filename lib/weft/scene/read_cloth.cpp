@@ -9,6 +9,7 @@
 #include "weft/scene/json_reader.hpp"
 #include "weft/scene/mesh_import.hpp"
 #include "weft/scene/presets.hpp"
+#include "weft/scene/read_mesh_file.hpp"
 #include "weft/scene/read_name.hpp"
 #include "weft/scene/read_placement.hpp"
 
@@ -32,23 +33,6 @@ TriangleMesh read_grid(ObjectReader& mesh, std::string& source) {
   }
   source = "grid " + std::to_string(n[0]) + "x" + std::to_string(n[1]);
   return make_grid(size[0], size[1], n[0], n[1]);
-}
-
-TriangleMesh read_mesh_file(ObjectReader& mesh, std::string& source) {
-  const Document& doc = mesh.document();
-  const std::string pointer = mesh.pointer_of("file");
-  const std::string file = read_string(doc, mesh.require("file"), pointer);
-  const std::filesystem::path written(file);
-  const std::string resolved =
-      written.is_absolute() ? file : (std::filesystem::path(doc.base_dir()) / written).lexically_normal().string();
-  source = file;
-  try {
-    return import_mesh(resolved);
-  } catch (const IoError& e) {
-    throw IoError(doc.message_at_value(pointer, "cannot read mesh '" + file + "' (" + resolved + "): " + e.what()));
-  } catch (const InputError& e) {
-    throw InputError(doc.message_at_value(pointer, "mesh '" + file + "': " + e.what()));
-  }
 }
 
 std::vector<int> read_pin_box(ObjectReader& pin, const Vec3s& positions) {

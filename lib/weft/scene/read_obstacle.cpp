@@ -1,6 +1,7 @@
 #include "weft/scene/read_obstacle.hpp"
 
 #include "weft/scene/json_reader.hpp"
+#include "weft/scene/read_mesh_file.hpp"
 #include "weft/scene/read_name.hpp"
 #include "weft/scene/read_placement.hpp"
 
@@ -10,9 +11,9 @@ namespace {
 
 Shape read_shape(ObjectReader& obstacle) {
   const Document& doc = obstacle.document();
-  ObjectReader r = obstacle.object("shape", {"sphere", "plane", "box"});
+  ObjectReader r = obstacle.object("shape", {"sphere", "plane", "box", "mesh"});
   Shape shape;
-  const std::string kind = r.exactly_one_of({"sphere", "plane", "box"});
+  const std::string kind = r.exactly_one_of({"sphere", "plane", "box", "mesh"});
   if (kind == "sphere") {
     ObjectReader sphere = r.object("sphere", {"radius"});
     shape.kind = Shape::Kind::kSphere;
@@ -22,6 +23,15 @@ Shape read_shape(ObjectReader& obstacle) {
     ObjectReader plane = r.object("plane", {});  // local y = 0, normal +y: nothing to choose
     shape.kind = Shape::Kind::kPlane;
     plane.finish();
+  } else if (kind == "mesh") {
+    ObjectReader mesh = r.object("mesh", {"file", "voxel_size", "half_width"});
+    shape.kind = Shape::Kind::kMesh;
+    const TriangleMesh m = read_mesh_file(mesh, shape.file);
+    shape.vertices = m.positions;
+    shape.triangles = m.triangles;
+    shape.voxel_size = mesh.number_or("voxel_size", 0.0, Range::greater(0.0));
+    shape.half_width = mesh.number_or("half_width", 3.0, Range::at_least(1.0));
+    mesh.finish();
   } else {
     ObjectReader box = r.object("box", {"size"});
     shape.kind = Shape::Kind::kBox;
@@ -48,6 +58,7 @@ Obstacle read_obstacle(const Document& doc, const nlohmann::json& value, const s
   // A rigid Pose has no scale: it goes into the shape's dimensions (a plane has none).
   obstacle.shape.radius *= placement.scale;
   obstacle.shape.size *= placement.scale;
+  for (Vec3& v : obstacle.shape.vertices) v *= placement.scale;
   if (const nlohmann::json* motion = r.find("motion")) {
     obstacle.motion = read_motion(doc, *motion, r.pointer_of("motion"));
   }

@@ -76,10 +76,15 @@ struct Cloth {
 };
 
 struct Shape {
-  enum class Kind { kPlane, kSphere, kBox };
+  enum class Kind { kPlane, kSphere, kBox, kMesh };
   Kind kind = Kind::kPlane;
   double radius = 0.0;       ///< m, sphere
   Vec3 size = Vec3::Zero();  ///< m, box edge lengths (full size, centred at the origin)
+  std::string file;          ///< mesh: the file as written in the scene
+  Vec3s vertices;            ///< mesh: #V x 3, m, local coordinates (scale applied)
+  Tris triangles;            ///< mesh
+  double voxel_size = 0.0;   ///< mesh: m, SDF voxel edge; 0 means bounding-box diagonal / 256
+  double half_width = 3.0;   ///< mesh: SDF band half-width, voxels
 };
 
 /// A rigid obstacle: `shape` in local coordinates, placed by `placement` (scale applied to the shape

@@ -29,6 +29,9 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
   p.substeps_per_frame = std::ceil(1.0 / scene.frames.fps / p.dt);
 
   const bool has_obstacles = !scene.obstacles.empty();
+  const long mesh_obstacles =
+      std::count_if(scene.obstacles.begin(), scene.obstacles.end(),
+                    [](const scene::Obstacle& o) { return o.shape.kind == scene::Shape::Kind::kMesh; });
   p.stages = {
       {"modelling", true,
        "membrane stretch/shear on " + std::to_string(p.triangles) + " triangles, bending on " +
@@ -37,9 +40,11 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
       {"pins", p.pinned > 0, p.pinned > 0 ? std::to_string(p.pinned) + " pinned vertices" : "left out: no pins"},
       {"strain limiting", true, "edges within " + percent(scene.solver.strain_limit) + " of rest length per step"},
       {"obstacle contact", has_obstacles,
-       has_obstacles ? std::to_string(scene.obstacles.size()) + " analytic obstacles, forecasting + Coulomb friction"
+       has_obstacles ? std::to_string(scene.obstacles.size()) + " obstacles, forecasting + Coulomb friction"
                      : "left out: no obstacles"},
-      {"character SDF", false, "left out: no mesh obstacles"},
+      {"mesh obstacle SDF", mesh_obstacles > 0,
+       mesh_obstacles > 0 ? std::to_string(mesh_obstacles) + " OpenVDB narrow-band distance fields, built once"
+                          : "left out: no mesh obstacles"},
       {"self-collision", false, "left out: solver.self_collision is false"},
       {"hdf5 cache", scene.output.hdf5, scene.output.hdf5 ? "cache.h5" : "left out: output.hdf5 is false"},
       {"obj sequence", scene.output.obj,
