@@ -13,13 +13,7 @@ namespace weft::cache {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_all;
 
 TEST(ObjWriter, WritesTwoTrianglesExactly) {
   const std::string path = testing::fresh_temp_dir() + "/quad.obj";

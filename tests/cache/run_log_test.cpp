@@ -18,13 +18,7 @@ namespace weft::cache {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_all;
 
 std::uint64_t bits(double x) {
   std::uint64_t b;

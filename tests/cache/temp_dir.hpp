@@ -1,9 +1,11 @@
 #pragma once
-// A fresh, empty folder per test under ::testing::TempDir().
+// Files for the cache tests: a fresh, empty folder per test under ::testing::TempDir(), and reading a file back.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace weft::cache::testing {
@@ -17,6 +19,14 @@ inline std::string fresh_temp_dir() {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
+}
+
+/// the whole content of the file at `path`, bytes as written
+inline std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace weft::cache::testing

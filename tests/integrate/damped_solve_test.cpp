@@ -6,30 +6,21 @@
 #include <cmath>
 #include <random>
 
+#include "weft/scene/grid.hpp"
+
 namespace weft::integrate {
 namespace {
 
-// A 6 x 5 vertex cotton-like patch, 0.5 m x 0.4 m, stretched and crumpled so D is far from block diagonal.
+// A 6 x 5 vertex cotton-like patch, 0.5 m x 0.4 m; the test stretches and crumples it so D is far from block
+// diagonal.
 scene::Cloth patch() {
   scene::Cloth c;
   c.name = "patch";
   c.pointer = "/cloths/0";
-  const int nx = 6, nz = 5;
-  for (int j = 0; j < nz; ++j)
-    for (int i = 0; i < nx; ++i) c.positions.emplace_back(0.1 * i, 0.0, 0.1 * j);
-  for (int j = 0; j + 1 < nz; ++j) {
-    for (int i = 0; i + 1 < nx; ++i) {
-      const int a = i + nx * j, b = a + 1, d = a + nx, e = d + 1;
-      c.triangles.push_back({a, d, e});
-      c.triangles.push_back({a, e, b});
-    }
-  }
-  c.material.density = 0.15;
-  c.material.stretch_stiffness = 261.0;
-  c.material.shear_stiffness = 105.0;
-  c.material.bending_stiffness = 1.2e-5;
-  c.material.damping = 0.05;
-  c.material.thickness = 3e-4;
+  const scene::TriangleMesh mesh = scene::make_grid(0.5, 0.4, 6, 5);
+  c.positions = mesh.positions;
+  c.triangles = mesh.triangles;
+  c.material = {"", 0.15, 261.0, 105.0, 1.2e-5, 0.05, 0.3, 3e-4};
   return c;
 }
 

@@ -10,6 +10,7 @@
 #include "weft/model/bending.hpp"
 #include "weft/model/cloth_system.hpp"
 #include "weft/model/membrane.hpp"
+#include "weft/scene/grid.hpp"
 
 namespace weft::model {
 namespace {
@@ -19,27 +20,10 @@ scene::Cloth small_patch() {
   scene::Cloth c;
   c.name = "patch";
   c.pointer = "/cloths/0";
-  const int nx = 4, nz = 3;
-  for (int j = 0; j < nz; ++j)
-    for (int i = 0; i < nx; ++i) c.positions.emplace_back(0.1 * i, 0.0, 0.1 * j);
-  for (int j = 0; j + 1 < nz; ++j) {
-    for (int i = 0; i + 1 < nx; ++i) {
-      const int a = i + nx * j, b = a + 1, d = a + nx, e = d + 1;
-      if ((i + j) % 2 == 0) {
-        c.triangles.push_back({a, e, b});
-        c.triangles.push_back({a, d, e});
-      } else {
-        c.triangles.push_back({a, d, b});
-        c.triangles.push_back({b, d, e});
-      }
-    }
-  }
-  c.material.density = 0.15;
-  c.material.stretch_stiffness = 261.0;
-  c.material.shear_stiffness = 105.0;
-  c.material.bending_stiffness = 1.2e-5;
-  c.material.damping = 1e-3;
-  c.material.thickness = 3e-4;
+  const scene::TriangleMesh mesh = scene::make_grid(0.3, 0.2, 4, 3);
+  c.positions = mesh.positions;
+  c.triangles = mesh.triangles;
+  c.material = {"", 0.15, 261.0, 105.0, 1.2e-5, 1e-3, 0.3, 3e-4};  // cotton-like, SI
   return c;
 }
 

@@ -15,6 +15,7 @@ namespace weft::obstacle {
 namespace {
 
 using test::is_near;
+using test::key;
 using test::Tol;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -43,14 +44,6 @@ scene::Shape box(const Vec3& size) {
   s.kind = scene::Shape::Kind::kBox;
   s.size = size;
   return s;
-}
-
-scene::MotionKey key(double time, const Vec3& translate, const Vec3& rotate) {
-  scene::MotionKey k;
-  k.time = time;
-  k.translate = translate;
-  k.rotate = rotate;
-  return k;
 }
 
 Vec3 central_gradient(const std::function<double(const Vec3&)>& phi, const Vec3& x) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "weft/core/types.hpp"
+#include "weft/scene/scene.hpp"
 
 namespace weft::obstacle::test {
 
@@ -31,6 +32,15 @@ inline ::testing::AssertionResult is_near(const Vec3& actual, const Vec3& expect
   return ::testing::AssertionFailure() << "actual (" << actual.transpose() << ") vs expected (" << expected.transpose()
                                        << "): |diff| " << diff << " > " << bound << " (abs " << tol.abs << ", rel "
                                        << tol.rel << ")";
+}
+
+/// A motion key at `time` (s) with offset `translate` (m) and `rotate` (Euler degrees).
+inline scene::MotionKey key(double time, const Vec3& translate, const Vec3& rotate) {
+  scene::MotionKey k;
+  k.time = time;
+  k.translate = translate;
+  k.rotate = rotate;
+  return k;
 }
 
 }  // namespace weft::obstacle::test

@@ -12,6 +12,7 @@ namespace weft::obstacle {
 namespace {
 
 using test::is_near;
+using test::key;
 using test::Tol;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -26,14 +27,6 @@ constexpr Tol kRoundOff{1e-12, 1e-12};
 // (measured errors are <= 1e-10 m/s).
 constexpr double kDt = 1e-5;
 constexpr Tol kCentralDifference{1e-9, 1e-9};
-
-scene::MotionKey key(double time, const Vec3& translate, const Vec3& rotate) {
-  scene::MotionKey k;
-  k.time = time;
-  k.translate = translate;
-  k.rotate = rotate;
-  return k;
-}
 
 // t = 1: rest; t = 3: 2 m along x and 90 degrees about y; t = 4: 1 m further up, same rotation.
 scene::Motion three_keys() {

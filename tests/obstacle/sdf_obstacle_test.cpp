@@ -17,6 +17,7 @@ namespace weft::obstacle {
 namespace {
 
 using test::is_near;
+using test::key;
 using test::Tol;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -36,14 +37,6 @@ std::shared_ptr<const MeshSdf> sphere_sdf() {
     return std::make_shared<const MeshSdf>(m.vertices, m.triangles, kVoxel, kHalfWidth);
   }();
   return sdf;
-}
-
-scene::MotionKey key(double time, const Vec3& translate, const Vec3& rotate) {
-  scene::MotionKey k;
-  k.time = time;
-  k.translate = translate;
-  k.rotate = rotate;
-  return k;
 }
 
 std::vector<Vec3> points_near_the_sphere(const Vec3& centre, int count, unsigned seed) {
