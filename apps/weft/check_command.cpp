@@ -10,6 +10,7 @@ namespace weft::app {
 int check_command(const std::string& path) {
   return guarded(path, [&] {
     const scene::Scene scene = scene::load_scene(path);
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
     const sim::World world(scene);
     const sim::Plan p = sim::make_plan(scene, world, scene.output.dir);
     std::printf("scene: %s\n", path.c_str());

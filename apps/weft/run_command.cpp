@@ -49,6 +49,7 @@ int run_command(const RunArgs& args) {
     if (args.threads > 0)
       threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, args.threads);
     const scene::Scene scene = scene::load_scene(args.scene);
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
     sim::RunOptions options;
     options.output_dir = args.output_dir.empty() ? scene.output.dir : args.output_dir;
     options.first_frame = scene.frames.start;

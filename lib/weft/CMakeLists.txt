@@ -1,5 +1,6 @@
 # One target per pipeline stage; each links only the stages before it (../shared/STYLE.md).
 add_subdirectory(core)
+add_subdirectory(character)
 add_subdirectory(scene)
 add_subdirectory(model)
 add_subdirectory(obstacle)

@@ -185,19 +185,34 @@ TEST(Cli, PenetrationAtFrameEndExitsFour) {
   EXPECT_EQ(log["totals"]["exit_code"], 4);
 }
 
-TEST(Cli, SolverFailureBelowDtMinExitsOne) {
-  // Two pins pulled apart to twice their distance: no step can keep the edges within the strain limit.
+TEST(Cli, ClothPulledBeyondTheStrainLimitFinishesWithExitFour) {
+  // Two pins pulled apart to twice their distance: no dt keeps the edges within the strain limit, so after the
+  // stepper's retries the frame goes on non-strictly; the shot finishes, run.json counts those steps, and the
+  // quality check fails the run with exit 4.
   const fs::path dir = temp_dir();
   std::string text = scene_text();
   text.replace(text.find(R"("material")"), 0,
                R"("pins": [{"vertices": [0]}, {"vertices": [5], "motion": [{"time": 0, "translate": [0, 0, 0]},
                   {"time": 0.05, "translate": [1, 0, 0]}]}], )");
-  text.replace(text.find(R"("frames")"), 0, R"("solver": {"dt_min": 1e-5}, )");
+  const fs::path scene = write(dir / "s.json", text);
+  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("quality check failed"), std::string::npos) << r.output;
+  const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
+  EXPECT_EQ(log["totals"]["exit_code"], 4);
+  EXPECT_GT(log["frames"][2]["strain_exceeded_steps"].get<int>(), 0);
+}
+
+TEST(Cli, SolverFailureBelowDtMinExitsOne) {
+  // Gravity of 1e306 m/s^2: within a step the cloth is too fast for any dt above dt_min.
+  const fs::path dir = temp_dir();
+  std::string text = scene_text();
+  text.replace(text.find(R"("frames")"), 0, R"("solver": {"dt_min": 1e-5}, "gravity": [0, -1e306, 0], )");
   const fs::path scene = write(dir / "s.json", text);
   const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("frame 2"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("strain limit"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("below solver.dt_min"), std::string::npos) << r.output;
   const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
   EXPECT_EQ(log["totals"]["exit_code"], 1);
 }
@@ -257,7 +272,7 @@ f 2 7 6
   "frames": {"end": 12, "fps": 24},
   "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [0.6, 0.6], "resolution": [13, 13]}},
               "transform": {"translate": [0, 0.3, 0]}, "material": {"preset": "cotton"}}],
-  "obstacles": [{"name": "cube", "shape": {"mesh": {"file": "cube.obj", "voxel_size": 0.005}}}],
+  "obstacles": [{"name": "cube", "shape": {"mesh": {"file": "cube.obj", "sdf": {"voxel_size": 0.005}}}}],
   "output": {"dir": "out", "hdf5": false}
 })");
   const Result plan = run_weft("check " + scene.string());

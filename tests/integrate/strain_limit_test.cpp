@@ -38,7 +38,8 @@ TEST(StrainLimit, EveryEdgeEndsWithinTheLimitAndMomentumIsKept) {
   Vec3 momentum_before = Vec3::Zero();
   for (int i = 0; i < s.vertex_count; ++i) momentum_before += s.mass[i] * v[i];
   std::vector<char> touched;
-  const StrainReport report = limit_strain(s, s.rest, dt, limit, 500, {}, touched, v);
+  Vec3s no_push;
+  const StrainReport report = limit_strain(s, s.rest, dt, limit, 500, {}, touched, v, no_push);
   ASSERT_GT(report.corrected_edges, 0);
   Vec3s end(s.vertex_count);
   for (int i = 0; i < s.vertex_count; ++i) end[i] = s.rest[i] + dt * v[i];
@@ -58,7 +59,8 @@ TEST(StrainLimit, LeavesEdgesWithinTheLimitAlone) {
   Vec3s v(s.vertex_count, Vec3(0.1, -0.2, 0.3));  // rigid translation: no edge changes length
   const Vec3s before = v;
   std::vector<char> touched;
-  const StrainReport report = limit_strain(s, s.rest, 1e-3, 0.1, 10, {}, touched, v);
+  Vec3s no_push;
+  const StrainReport report = limit_strain(s, s.rest, 1e-3, 0.1, 10, {}, touched, v, no_push);
   EXPECT_EQ(report.corrected_edges, 0);
   EXPECT_EQ(report.sweeps, 0);
   for (int i = 0; i < s.vertex_count; ++i) EXPECT_EQ(v[i], before[i]);
@@ -69,16 +71,40 @@ TEST(StrainLimit, ContactVerticesKeepNoCorrectionIntoTheirObstacle) {
   const double dt = 1e-3;
   const Vec3s start = wild_velocities(s.vertex_count, dt, s.shortest_edge, 7);
   std::vector<char> touched;
+  Vec3s no_push;
   // Without contact, some corrections point down (-y): the test has something to forbid.
   Vec3s free = start;
-  limit_strain(s, s.rest, dt, 0.1, 200, {}, touched, free);
+  limit_strain(s, s.rest, dt, 0.1, 200, {}, touched, free, no_push);
   int pushed_down = 0;
   for (int i = 0; i < s.vertex_count; ++i) pushed_down += free[i].y() < start[i].y();
   ASSERT_GT(pushed_down, 0);
   // With every vertex on a floor below it, no correction takes any vertex further down.
   Vec3s v = start;
-  limit_strain(s, s.rest, dt, 0.1, 200, Vec3s(s.vertex_count, Vec3::UnitY()), touched, v);
+  limit_strain(s, s.rest, dt, 0.1, 200, Vec3s(s.vertex_count, Vec3::UnitY()), touched, v, no_push);
   for (int i = 0; i < s.vertex_count; ++i) EXPECT_GE(v[i].y(), start[i].y()) << "vertex " << i;
+}
+
+TEST(StrainLimit, AViolationAlreadyThereIsCorrectedInPositionOnly) {
+  // Every edge starts 20% long and nothing moves: the whole correction undoes a violation x already has, so it is
+  // all push, and the velocity left after removing the push is zero. Were it kept, it would be 0.1 L / dt: here
+  // 0.1 * 2.5 cm / 1e-6 s = 2500 m/s, and more at every halving of dt.
+  const model::ClothSystem s = patch(5);
+  const double dt = 1e-6;
+  Vec3s x = s.rest;
+  for (Vec3& p : x) p *= 1.2;
+  Vec3s v(s.vertex_count, Vec3::Zero()), push(s.vertex_count, Vec3::Zero());
+  std::vector<char> touched;
+  limit_strain(s, x, dt, 0.1, 500, {}, touched, v, push);
+  Vec3s end(s.vertex_count);
+  for (int i = 0; i < s.vertex_count; ++i) end[i] = x[i] + dt * v[i];
+  EXPECT_LE(max_edge_strain(s, end), 0.1 * (1.0 + 1e-9));
+  double moved = 0.0;
+  for (int i = 0; i < s.vertex_count; ++i) {
+    moved = std::max(moved, v[i].norm());
+    // v and push agree to round-off of the sums over sweeps, relative to |v| (up to ~1e3 m/s here).
+    EXPECT_LT((v[i] - push[i]).norm(), 1e-9 * (1.0 + v[i].norm())) << "vertex " << i;
+  }
+  EXPECT_GT(moved, 1.0);  // the correction did happen
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "near.hpp"
 #include "weft/core/check.hpp"
@@ -188,6 +190,48 @@ TEST(RigidMotion, RejectsKeysOutOfOrderOrAtTheSameTime) {
   scene::Motion duplicate;
   duplicate.keys = {key(1.0, Vec3::Zero(), Vec3::Zero()), key(1.0, Vec3(1, 0, 0), Vec3::Zero())};
   EXPECT_THROW(RigidMotion(duplicate, Pose{}, Vec3::Zero()), InternalError);
+}
+
+TEST(RigidMotion, MaxSpeedBoundsAndMatchesTheSampledMaximum) {
+  // Translating and turning about all axes, with a base placement and a pivot away from the origin.
+  scene::Motion motion;
+  motion.keys = {key(0.0, Vec3::Zero(), Vec3::Zero()), key(1.0, Vec3(0.5, -0.2, 1.0), Vec3(30, -45, 60)),
+                 key(2.5, Vec3(-1.0, 0.3, 0.0), Vec3(-20, 80, 10))};
+  const Pose base{euler_degrees_to_quat(Vec3(5, 15, -25)), Vec3(1, 2, -1)};
+  const RigidMotion m(motion, base, base.translation);
+  const Box3 reach(Vec3(-0.5, 0.5, -2.5), Vec3(2.0, 3.0, 0.5));
+  // Brute force: the speed of the material point at each of 9^3 world points of the box (corners included) at
+  // 201 times of the interval (ends included).
+  const auto sampled_max = [&](double t0, double t1) {
+    constexpr int kPoints = 9, kTimes = 201;
+    double speed = 0.0;
+    for (int it = 0; it < kTimes; ++it) {
+      const double t = t0 + (t1 - t0) * it / (kTimes - 1);
+      for (int i = 0; i < kPoints; ++i)
+        for (int j = 0; j < kPoints; ++j)
+          for (int k = 0; k < kPoints; ++k) {
+            const Vec3 f(double(i) / (kPoints - 1), double(j) / (kPoints - 1), double(k) / (kPoints - 1));
+            const Vec3 x = reach.min() + f.cwiseProduct(reach.sizes());
+            speed = std::max(speed, m.velocity(x, t).norm());
+          }
+    }
+    return speed;
+  };
+  // Inside the first segment, across the middle key, partly before the first key, partly after the last one.
+  for (const auto& [t0, t1] : {std::pair{0.2, 0.8}, {0.7, 1.9}, {-1.0, 0.5}, {2.0, 3.0}, {0.0, 2.5}}) {
+    const double bound = m.max_speed(reach, t0, t1), sampled = sampled_max(t0, t1);
+    ASSERT_GT(sampled, 0.1) << "[" << t0 << ", " << t1 << "]";  // the interval does move the body
+    // An upper bound: >= every sample, up to the round-off of one velocity (kRoundOff).
+    EXPECT_GE(bound, sampled - (kRoundOff.abs + kRoundOff.rel * sampled)) << "[" << t0 << ", " << t1 << "]";
+    // And tight: the maximum sits at a box corner at an end of a segment's part of the interval, which the
+    // sampling hits except where a key falls inside (the segment's end speed is then its limit from the left,
+    // approached by samples within (t1 - t0) / 200 of it). 1% (the bound) covers that.
+    EXPECT_LE(bound, 1.01 * sampled) << "[" << t0 << ", " << t1 << "]";
+  }
+  // Outside the keys the body rests, and a static motion never moves.
+  EXPECT_TRUE(is_near(m.max_speed(reach, 3.0, 4.0), 0.0, kRoundOff));
+  EXPECT_TRUE(is_near(m.max_speed(reach, -2.0, -1.0), 0.0, kRoundOff));
+  EXPECT_TRUE(is_near(RigidMotion().max_speed(reach, 0.0, 1.0), 0.0, kRoundOff));
 }
 
 }  // namespace

@@ -63,16 +63,30 @@ TEST(ObstacleContact, StopsTheApproachAndAppliesCoulombFriction) {
   Vec3s v = {Vec3(3.0, -2.0, 0)};
   respond_to_obstacles(p.system, p.obstacles, {ContactSettings{}}, x, dt, dt, {}, memory, v);
   const double target = forecast_distance(1e-3 - 2e-3, 3e-4, 6e-4);
-  // Lands on its forecast distance (first order for a plane: exact, to round-off).
-  EXPECT_NEAR(x[0].y() + dt * v[0].y(), target, 1e-15);
-  // The normal change dv_n = (target - phi_pred) / dt = 1.3 m/s is less than the approach (2 m/s): all of it
-  // is inelastic (the point still travels down to its target), so seed equation 3.12 removes mu * dv_n of
-  // the sliding, and nothing is pushed.
-  const double dv_n = (target + 1e-3) / dt;
-  EXPECT_NEAR(v[0].y(), -2.0 + dv_n, 1e-12);
-  EXPECT_NEAR(v[0].x(), 3.0 - 0.5 * dv_n, 1e-12);
+  // The approach ends (inelastic): the point would stay at 1 mm, above its target 0.3+ mm, so nothing is pushed
+  // and the normal velocity is zero. Seed equation 3.12 removes mu * 2 m/s = 1 m/s of the sliding.
+  EXPECT_GT(x[0].y(), target);
+  EXPECT_NEAR(v[0].y(), 0.0, 1e-12);
+  EXPECT_NEAR(v[0].x(), 3.0 - 0.5 * 2.0, 1e-12);
   EXPECT_EQ(memory.push[0], Vec3::Zero());
   EXPECT_EQ(unresolved_contacts(memory), 0);
+}
+
+TEST(ObstacleContact, ProjectionLandsExactlyOnTheThickness) {
+  // Plain projection, the baseline: just the normal change that lands on the thickness; that part is inelastic.
+  OnePoint p;
+  ContactMemory memory;
+  memory.reset(1, 1);
+  const double dt = 1e-3;
+  const Vec3s x = {Vec3(0, 1e-3, 0)};
+  Vec3s v = {Vec3(3.0, -2.0, 0)};
+  ContactSettings projection;
+  projection.is_forecasting = false;
+  respond_to_obstacles(p.system, p.obstacles, {projection}, x, dt, dt, {}, memory, v);
+  EXPECT_NEAR(x[0].y() + dt * v[0].y(), 3e-4, 1e-15);
+  const double dv_n = (3e-4 + 1e-3) / dt;  // 1.3 m/s, less than the approach
+  EXPECT_NEAR(v[0].x(), 3.0 - 0.5 * dv_n, 1e-12);
+  EXPECT_EQ(memory.push[0], Vec3::Zero());
 }
 
 TEST(ObstacleContact, PushBeyondTheApproachIsNotKeptAsVelocity) {

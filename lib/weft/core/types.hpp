@@ -13,6 +13,8 @@ using Mat2 = Eigen::Matrix2d;
 using Mat3 = Eigen::Matrix3d;
 using Mat32 = Eigen::Matrix<double, 3, 2>;
 using Quat = Eigen::Quaterniond;
+/// axis-aligned box, m (world regions: what the cloth can reach in a step)
+using Box3 = Eigen::AlignedBox3d;
 
 /// per-vertex 3-vectors (positions in metres, velocities in m/s, forces in N)
 using Vec3s = std::vector<Vec3>;

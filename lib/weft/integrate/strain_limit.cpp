@@ -21,7 +21,7 @@ Vec3 outside(const Vec3& dv, const Vec3s& contact_normal, int vertex) {
 }  // namespace
 
 StrainReport limit_strain(const model::ClothSystem& s, const Vec3s& x, double dt, double limit, int max_sweeps,
-                          const Vec3s& contact_normal, std::vector<char>& touched, Vec3s& v) {
+                          const Vec3s& contact_normal, std::vector<char>& touched, Vec3s& v, Vec3s& push) {
   touched.resize(x.size(), 0);
   StrainReport report;
   // Aim slightly inside the limit so round-off in x + dt v cannot leave an edge just over it.
@@ -44,9 +44,24 @@ StrainReport limit_strain(const model::ClothSystem& s, const Vec3s& x, double dt
           if (wa + wb == 0.0 || len == 0.0) continue;  // nothing can move, or no direction to move along
           ++local;
           const double target = std::clamp(len / e.rest_length, lo, hi) * e.rest_length;
-          const Vec3 dv = (len - target) / dt / (wa + wb) * (d / len);  // momentum change along the edge
-          v[e.a] += outside(wa * dv, contact_normal, e.a);
-          v[e.b] += outside(-wb * dv, contact_normal, e.b);
+          const double total = len - target;
+          const Vec3 dir = d / len;
+          const Vec3 dv = total / dt / (wa + wb) * dir;  // momentum change along the edge
+          const Vec3 dv_a = outside(wa * dv, contact_normal, e.a), dv_b = outside(-wb * dv, contact_normal, e.b);
+          v[e.a] += dv_a;
+          v[e.b] += dv_b;
+          if (!push.empty()) {
+            // Kept as velocity: at most what ends the edge's own (non-push) stretching or compressing rate, like
+            // contact's inelastic stop. The rest only corrects positions, as contact's push does: a violation
+            // that contact holds in place (cloth caught on a body's corner) would otherwise become a velocity of
+            // violation / dt, growing without bound as dt halves.
+            const double rate = ((v[e.b] - dv_b - push[e.b]) - (v[e.a] - dv_a - push[e.a])).dot(dir) * dt;
+            const double kept =
+                total > 0.0 ? std::min(total, std::max(0.0, rate)) : std::max(total, std::min(0.0, rate));
+            const double held = (total - kept) / total;
+            push[e.a] += held * dv_a;
+            push[e.b] += held * dv_b;
+          }
           touched[e.a] = touched[e.b] = 1;
         }
         corrected += local;

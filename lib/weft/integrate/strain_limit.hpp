@@ -14,9 +14,11 @@ struct StrainReport {
 /// Gauss-Seidel sweeps in edge order (momentum-conserving; pinned vertices do not move). A vertex with a
 /// nonzero `contact_normal` (#V, unit or zero; may be empty) keeps no correction into its obstacle: the
 /// obstacle takes that reaction. Stops after `max_sweeps`; the report says what is left. Vertices whose
-/// velocity changed are flagged in `touched` (#V; flags are only set, never cleared).
+/// velocity changed are flagged in `touched` (#V; flags are only set, never cleared). The part of each correction
+/// that undoes a violation the edge already had at x is added to `push` too (#V, or empty): the caller uses it
+/// for the position update and then removes it from the velocity, as for the contact's push.
 StrainReport limit_strain(const model::ClothSystem& system, const Vec3s& x, double dt, double limit, int max_sweeps,
-                          const Vec3s& contact_normal, std::vector<char>& touched, Vec3s& v);
+                          const Vec3s& contact_normal, std::vector<char>& touched, Vec3s& v, Vec3s& push);
 
 /// Largest |L / L0 - 1| over the edges at positions x.
 double max_edge_strain(const model::ClothSystem& system, const Vec3s& x);

@@ -36,6 +36,8 @@ class AnalyticObstacle final : public Obstacle {
   Sample sample(const Vec3& x, double t) const override;
   /// Name from the scene.
   const std::string& name() const override { return name_; }
+  /// The motion's largest speed inside `reach` during [t0, t1], m/s.
+  double max_speed(const Box3& reach, double t0, double t1) const override { return motion_.max_speed(reach, t0, t1); }
   /// The shape in local coordinates.
   const scene::Shape& shape() const { return shape_; }
   /// The placement and keyframed motion.

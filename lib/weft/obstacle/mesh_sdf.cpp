@@ -17,6 +17,7 @@
 
 #include "weft/core/check.hpp"
 #include "weft/core/error.hpp"
+#include "weft/scene/mesh_topology.hpp"
 
 namespace weft::obstacle {
 
@@ -103,29 +104,6 @@ void validate(const Vec3s& vertices, const Tris& triangles, double voxel_size, d
   }
 }
 
-/// Edge use counts: edges used by one triangle and by more than two.
-std::pair<std::int64_t, std::int64_t> count_edges(const Tris& triangles) {
-  std::vector<std::uint64_t> keys;
-  keys.reserve(3 * triangles.size());
-  for (const Tri& t : triangles) {
-    for (int k = 0; k < 3; ++k) {
-      const auto a = static_cast<std::uint32_t>(std::min(t[k], t[(k + 1) % 3]));
-      const auto b = static_cast<std::uint32_t>(std::max(t[k], t[(k + 1) % 3]));
-      keys.push_back((std::uint64_t{a} << 32) | b);
-    }
-  }
-  std::sort(keys.begin(), keys.end());
-  std::int64_t boundary = 0, non_manifold = 0;
-  for (std::size_t i = 0; i < keys.size();) {
-    std::size_t j = i;
-    while (j < keys.size() && keys[j] == keys[i]) ++j;
-    if (j - i == 1) ++boundary;
-    if (j - i > 2) ++non_manifold;
-    i = j;
-  }
-  return {boundary, non_manifold};
-}
-
 /// The MeshDataAdapter that openvdb::tools::meshToVolume reads: triangles over points already in index space
 /// (kept in double, unlike meshToLevelSet's float copies of the world positions).
 struct IndexSpaceMesh {
@@ -143,8 +121,9 @@ struct IndexSpaceMesh {
 
 struct MeshSdf::Impl {
   openvdb::FloatGrid::ConstPtr grid;
-  double inv_voxel = 0.0;      ///< 1 / voxel_size, 1/m: world -> index space
-  double background = 0.0;     ///< m, the value stored beyond the band outside
+  openvdb::Int32Grid::ConstPtr closest;  ///< closest-triangle index per band voxel (meshToVolume computes it anyway)
+  double inv_voxel = 0.0;                ///< 1 / voxel_size, 1/m: world -> index space
+  double background = 0.0;               ///< m, the value stored beyond the band outside
   Vec3 far_lo = Vec3::Zero();  ///< index space: points below (or at and above far_hi) are beyond every active voxel
   Vec3 far_hi = Vec3::Zero();
 
@@ -239,9 +218,11 @@ struct MeshSdf::Impl {
 };
 
 MeshSdf::MeshSdf(const Vec3s& vertices, const Tris& triangles, double voxel_size, double half_width)
-    : voxel_size_(voxel_size), half_width_(half_width) {
+    : voxel_size_(voxel_size), half_width_(half_width), triangle_count_(static_cast<std::int64_t>(triangles.size())) {
   validate(vertices, triangles, voxel_size, half_width);
-  std::tie(boundary_edges_, non_manifold_edges_) = count_edges(triangles);
+  const scene::EdgeUse edges = scene::count_edge_uses(triangles);
+  boundary_edges_ = edges.boundary;
+  non_manifold_edges_ = edges.non_manifold;
   initialize_openvdb();
 
   const openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(voxel_size);
@@ -254,7 +235,9 @@ MeshSdf::MeshSdf(const Vec3s& vertices, const Tris& triangles, double voxel_size
   const float width = static_cast<float>(half_width);
 
   const auto start = std::chrono::steady_clock::now();
-  openvdb::FloatGrid::Ptr grid = openvdb::tools::meshToVolume<openvdb::FloatGrid>(mesh, *xform, width, width, flags);
+  auto closest = openvdb::Int32Grid::create(openvdb::Int32(openvdb::util::INVALID_IDX));
+  openvdb::FloatGrid::Ptr grid =
+      openvdb::tools::meshToVolume<openvdb::FloatGrid>(mesh, *xform, width, width, flags, closest.get());
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   impl_ = std::make_unique<Impl>();
@@ -271,6 +254,7 @@ MeshSdf::MeshSdf(const Vec3s& vertices, const Tris& triangles, double voxel_size
     impl_->far_hi = Vec3(box.max().x(), box.max().y(), box.max().z()) + Vec3::Ones();
   }
   impl_->grid = std::move(grid);
+  impl_->closest = std::move(closest);
 }
 
 MeshSdf::~MeshSdf() = default;
@@ -302,10 +286,23 @@ bool MeshSdf::is_in_band(const Vec3& x) const {
   return impl_->stencil(acc, x).is_active;
 }
 
+int MeshSdf::closest_triangle(const Vec3& x) const {
+  const Vec3 u = x * impl_->inv_voxel;
+  if (!u.allFinite() || (u.array() < impl_->far_lo.array()).any() || (u.array() >= impl_->far_hi.array()).any())
+    return -1;
+  const openvdb::Coord c(static_cast<int>(std::lround(u.x())), static_cast<int>(std::lround(u.y())),
+                         static_cast<int>(std::lround(u.z())));
+  openvdb::Int32 index = 0;
+  if (!impl_->closest->getConstUnsafeAccessor().probeValue(c, index)) return -1;
+  return index >= 0 && index < static_cast<openvdb::Int32>(triangle_count_) ? index : -1;
+}
+
 double MeshSdf::background() const { return impl_->background; }
 
 std::int64_t MeshSdf::active_voxels() const { return static_cast<std::int64_t>(impl_->grid->activeVoxelCount()); }
 
-std::int64_t MeshSdf::memory_bytes() const { return static_cast<std::int64_t>(impl_->grid->memUsage()); }
+std::int64_t MeshSdf::memory_bytes() const {
+  return static_cast<std::int64_t>(impl_->grid->memUsage() + impl_->closest->memUsage());
+}
 
 }  // namespace weft::obstacle

@@ -58,6 +58,9 @@ class MeshSdf {
   /// True when all 8 voxels of the trilinear stencil at x (m) are active, so phi(x) interpolates computed
   /// distances only (no background value mixed in).
   bool is_in_band(const Vec3& x) const;
+  /// Index (into the constructor's `triangles`) of the triangle closest to the voxel nearest x (OpenVDB's
+  /// polygon index grid), or -1 beyond the band. Within half a voxel of the true closest triangle of x.
+  int closest_triangle(const Vec3& x) const;
 
   /// True when every edge is used by exactly two triangles: the field is signed. Otherwise it is unsigned.
   bool is_closed() const { return boundary_edges_ == 0 && non_manifold_edges_ == 0; }
@@ -74,7 +77,7 @@ class MeshSdf {
   double background() const;
   /// Number of active voxels (the band).
   std::int64_t active_voxels() const;
-  /// Memory held by the grid, bytes.
+  /// Memory held by the grids (distance and closest triangle), bytes.
   std::int64_t memory_bytes() const;
   /// Wall time of the OpenVDB conversion (meshToVolume), s; excludes input checks and edge counting.
   double build_seconds() const { return build_seconds_; }
@@ -88,6 +91,7 @@ class MeshSdf {
   std::unique_ptr<Impl> impl_;
   double voxel_size_ = 0.0;
   double half_width_ = 0.0;
+  std::int64_t triangle_count_ = 0;
   std::int64_t boundary_edges_ = 0;
   std::int64_t non_manifold_edges_ = 0;
   double build_seconds_ = 0.0;

@@ -1,6 +1,7 @@
 #pragma once
-// The obstacle interface every collision body implements: analytic shapes now, OpenVDB SDFs of animated
-// characters later. Queries are pure functions of (x, t) so the solver may evaluate them at any time.
+// The obstacle interface every collision body implements: analytic shapes, and OpenVDB SDFs of rigid or
+// deforming meshes. Queries are pure functions of (x, t) within what prepare() set up.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,14 @@ struct Sample {
   Vec3 velocity = Vec3::Zero();  ///< m/s, velocity of the obstacle's material point nearest x
 };
 
+/// Distance-field work of one obstacle, for run.json.
+struct FieldStats {
+  int builds = 0;              ///< fields built since the last take_field_stats()
+  double build_seconds = 0.0;  ///< wall time of those builds, s
+  std::int64_t voxels = 0;     ///< active voxels held now
+  bool has_field = false;      ///< false for analytic shapes: nothing to report
+};
+
 class Obstacle {
  public:
   virtual ~Obstacle() = default;
@@ -23,6 +32,15 @@ class Obstacle {
   virtual Sample sample(const Vec3& x, double t) const = 0;
   /// Name from the scene, for messages and statistics.
   virtual const std::string& name() const = 0;
+  /// Called serially before a step from t0 to t1 (s): builds what that step's queries at points inside `reach`
+  /// (world box, m) need, such as the distance fields of a deforming body. sample() may be called only for
+  /// points in the reach of the latest prepare() and times in [t0, t1]. Rigid bodies need nothing.
+  virtual void prepare(double /*t0*/, double /*t1*/, const Box3& /*reach*/) {}
+  /// An upper bound of the speed (m/s) of the obstacle's surface points inside `reach` during [t0, t1]: the
+  /// stepper limits dt so that the body moves at most the step displacement bound per step (no tunnelling).
+  virtual double max_speed(const Box3& reach, double t0, double t1) const = 0;
+  /// Builds since the last call and what is held now; analytic shapes report nothing.
+  virtual FieldStats take_field_stats() { return {}; }
 };
 
 using Obstacles = std::vector<std::unique_ptr<Obstacle>>;

@@ -90,4 +90,22 @@ Vec3 RigidMotion::velocity(const Vec3& x, double t) const {
   return linear_[w.k] + angular_[w.k].cross(x - (pivot_ + translation_at(w)));
 }
 
+double RigidMotion::max_speed(const Box3& reach, double t0, double t1) const {
+  double speed = 0.0;
+  if (is_static() || reach.isEmpty()) return speed;
+  const int segments = static_cast<int>(times_.size()) - 1;
+  for (int k = 0; k < segments; ++k) {
+    const double a = std::max(t0, times_[k]), b = std::min(t1, times_[k + 1]);
+    if (a > b) continue;
+    for (const double t : {a, b}) {
+      const Vec3 centre = pivot_ + translation_at({k, (t - times_[k]) / (times_[k + 1] - times_[k])});
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 corner = reach.corner(static_cast<Box3::CornerType>(c));
+        speed = std::max(speed, (linear_[k] + angular_[k].cross(corner - centre)).norm());
+      }
+    }
+  }
+  return speed;
+}
+
 }  // namespace weft::obstacle

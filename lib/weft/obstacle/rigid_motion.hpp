@@ -42,6 +42,10 @@ class RigidMotion {
   Vec3 point(const Vec3& x0, double t) const;
   /// Velocity (m/s) of the material point at world position x (m) at time t (s): T'(t) + omega(t) x (x - (p + T(t))).
   Vec3 velocity(const Vec3& x, double t) const;
+  /// The largest speed (m/s) of material points inside the world box `reach` at any time in [t0, t1]. Within a
+  /// segment the velocity is affine in (x - c(t)) with c(t) linear, so |v| is convex there and its maximum is at a
+  /// corner of the box at one end of the segment's part of [t0, t1].
+  double max_speed(const Box3& reach, double t0, double t1) const;
 
  private:
   /// Where t falls: the segment index k (t_k <= t < t_{k+1}) and s = (t - t_k) / (t_{k+1} - t_k) in [0, 1);

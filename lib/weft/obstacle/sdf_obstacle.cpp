@@ -20,4 +20,16 @@ Sample SdfObstacle::sample(const Vec3& x, double t) const {
   });
 }
 
+FieldStats SdfObstacle::take_field_stats() {
+  FieldStats s;
+  s.has_field = true;
+  s.voxels = sdf_->active_voxels();
+  if (!is_build_reported_) {
+    s.builds = 1;
+    s.build_seconds = sdf_->build_seconds();
+    is_build_reported_ = true;
+  }
+  return s;
+}
+
 }  // namespace weft::obstacle

@@ -26,6 +26,10 @@ class SdfObstacle final : public Obstacle {
   Sample sample(const Vec3& x, double t) const override;
   /// Name from the scene.
   const std::string& name() const override { return name_; }
+  /// The motion's largest speed inside `reach` during [t0, t1], m/s.
+  double max_speed(const Box3& reach, double t0, double t1) const override { return motion_.max_speed(reach, t0, t1); }
+  /// The build on the first call (the field is built once), and the voxels held.
+  FieldStats take_field_stats() override;
   /// The field, local coordinates.
   const MeshSdf& sdf() const { return *sdf_; }
   /// The placement and keyframed motion.
@@ -35,6 +39,7 @@ class SdfObstacle final : public Obstacle {
   std::string name_;
   std::shared_ptr<const MeshSdf> sdf_;
   RigidMotion motion_;
+  bool is_build_reported_ = false;
 };
 
 }  // namespace weft::obstacle

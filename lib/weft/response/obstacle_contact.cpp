@@ -22,57 +22,103 @@ double forecast_distance(double phi, double offset, double tau) {
   return offset + band * std::exp((phi - tau) / band);
 }
 
+namespace {
+
+// Passes over the obstacles per vertex: a push out of one part of a body can land in another (a concave crease,
+// such as where the head meets the shoulders), so the vertex is re-sampled until it stays put.
+constexpr int kVertexPasses = 4;
+
+struct VertexContact {
+  const model::ClothSystem& s;
+  const obstacle::Obstacles& obstacles;
+  const std::vector<ContactSettings>& settings;
+  double t1, dt;
+  ContactMemory& memory;
+
+  // One vertex against obstacle k; true when its velocity changed.
+  bool respond(int i, size_t k, const Vec3& x, Vec3& v) const {
+    const double offset = s.thickness[i];
+    const double tau = settings[k].tau > 0.0 ? settings[k].tau : 2.0 * offset;
+    const obstacle::Sample hit = obstacles[k]->sample(x + dt * v, t1);
+    double& target = memory.target[i * obstacles.size() + k];
+    if (std::isnan(target)) {
+      if (!settings[k].is_forecasting) {
+        if (hit.phi >= offset) return false;
+        target = offset;
+      } else {
+        if (hit.phi >= tau) return false;
+        // Interface forecasting: the predicted point goes along the normal to its mapped distance.
+        target = forecast_distance(hit.phi, offset, tau);
+      }
+    }
+    memory.normal[i] = hit.normal;
+    if (hit.phi >= target) return false;
+    const Vec3 rel = v - hit.velocity;
+    const double rel_n = rel.dot(hit.normal);
+    const Vec3 rel_t = rel - rel_n * hit.normal;
+    const double rel_t_norm = rel_t.norm();
+    // Forecasting: the whole approach ends (inelastic), so points of one fold that reach the band at different
+    // speeds keep their order; a partial stop lets the faster layer overtake the slower in the next step.
+    // Projection: just enough to land on the target, the baseline that flattens folds.
+    const double needed = (target - hit.phi) / dt;
+    const double stop = settings[k].is_forecasting ? std::max(0.0, -rel_n) : std::min(needed, std::max(0.0, -rel_n));
+    // What is still missing to the target once the approach has ended: a position-only push.
+    const double push = std::max(0.0, needed - stop);
+    // Seed equation 3.12: v_T = max(1 - mu dv_N / |v_T|, 0) v_T (kinetic friction, or sticking).
+    const double mu = settings[k].friction >= 0.0 ? settings[k].friction : s.friction[i];
+    const double keep = rel_t_norm > 0.0 ? std::max(1.0 - mu * stop / rel_t_norm, 0.0) : 0.0;
+    v = hit.velocity + (rel_n + stop + push) * hit.normal + keep * rel_t;
+    memory.push[i] += push * hit.normal;
+    return true;
+  }
+
+  bool is_inside(const Vec3& x, const Vec3& v) const {
+    for (const auto& o : obstacles)
+      if (o->sample(x + dt * v, t1).phi < 0.0) return true;
+    return false;
+  }
+};
+
+}  // namespace
+
 ContactReport respond_to_obstacles(const model::ClothSystem& s, const obstacle::Obstacles& obstacles,
                                    const std::vector<ContactSettings>& settings, const Vec3s& x, double t1, double dt,
                                    const std::vector<char>& only, ContactMemory& memory, Vec3s& v) {
-  const size_t n_obstacles = obstacles.size();
+  const VertexContact contact{s, obstacles, settings, t1, dt, memory};
   std::atomic<int> contacts{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, s.vertex_count, 256), [&](const tbb::blocked_range<int>& r) {
     int local_contacts = 0;
     for (int i = r.begin(); i != r.end(); ++i) {
       if (s.is_pinned[i] || (!only.empty() && !only[i])) continue;
       bool is_touched = false;
-      for (size_t k = 0; k < obstacles.size(); ++k) {
-        const double offset = s.thickness[i];
-        const double tau = settings[k].tau > 0.0 ? settings[k].tau : 2.0 * offset;
-        const Vec3 predicted = x[i] + dt * v[i];
-        const obstacle::Sample hit = obstacles[k]->sample(predicted, t1);
-        double& target = memory.target[i * n_obstacles + k];
-        if (std::isnan(target)) {
-          if (hit.phi >= tau) continue;
-          // Interface forecasting: the predicted point goes along the normal to its mapped distance.
-          target = forecast_distance(hit.phi, offset, tau);
+      for (int pass = 0; pass < kVertexPasses; ++pass) {
+        bool is_changed = false;
+        for (size_t k = 0; k < obstacles.size(); ++k) {
+          if (!contact.respond(i, k, x[i], v[i])) continue;
+          ++local_contacts;
+          is_changed = true;
         }
-        memory.normal[i] = hit.normal;
-        if (hit.phi >= target) continue;
-        const double dv_n = (target - hit.phi) / dt;
-        const Vec3 rel = v[i] - hit.velocity;
-        const double rel_n = rel.dot(hit.normal);
-        const Vec3 rel_t = rel - rel_n * hit.normal;
-        const double rel_t_norm = rel_t.norm();
-        const double stop = std::min(dv_n, std::max(0.0, -rel_n));  // inelastic: ends the approach
-        // Seed equation 3.12: v_T = max(1 - mu dv_N / |v_T|, 0) v_T (kinetic friction, or sticking).
-        const double mu = settings[k].friction >= 0.0 ? settings[k].friction : s.friction[i];
-        const double keep = rel_t_norm > 0.0 ? std::max(1.0 - mu * stop / rel_t_norm, 0.0) : 0.0;
-        v[i] = hit.velocity + (rel_n + dv_n) * hit.normal + keep * rel_t;
-        memory.push[i] += (dv_n - stop) * hit.normal;
-        memory.normal[i] = hit.normal;
-        ++local_contacts;
-        is_touched = true;
+        is_touched = is_touched || is_changed;
+        if (!is_changed) break;
       }
-      if (!is_touched) continue;
-      // A later obstacle may have pushed the point back into an earlier one.
-      memory.is_inside[i] = 0;
-      for (const auto& o : obstacles) {
-        if (o->sample(x[i] + dt * v[i], t1).phi < 0.0) {
-          memory.is_inside[i] = 1;
-          break;
-        }
-      }
+      // Refresh the flag whenever it may change: strain limiting may have moved an inside point out.
+      if (is_touched || memory.is_inside[i]) memory.is_inside[i] = contact.is_inside(x[i], v[i]);
     }
     contacts += local_contacts;
   });
   return {contacts.load()};
+}
+
+void mark_inside(const model::ClothSystem& s, const obstacle::Obstacles& obstacles, const Vec3s& x, double t1,
+                 double dt, const Vec3s& v, ContactMemory& memory) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, x.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      memory.is_inside[i] = 0;
+      if (s.is_pinned[i]) continue;
+      for (const auto& o : obstacles)
+        if (o->sample(x[i] + dt * v[i], t1).phi < 0.0) memory.is_inside[i] = 1;
+    }
+  });
 }
 
 int unresolved_contacts(const ContactMemory& memory) {

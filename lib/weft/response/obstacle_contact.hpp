@@ -12,6 +12,9 @@ namespace weft::response {
 struct ContactSettings {
   double friction = -1.0;  ///< Coulomb coefficient; < 0: the cloth's material friction
   double tau = -1.0;       ///< m, forecasting band; < 0: twice the cloth's thickness
+  /// false: plain projection, points predicted closer than the thickness go to exactly the thickness (the
+  /// baseline Bridson et al. 2003 improve on: it flattens folds onto the body)
+  bool is_forecasting = true;
 };
 
 struct ContactReport {
@@ -45,9 +48,14 @@ struct ContactMemory {
 /// Free vertices predicted inside an obstacle after the step's passes so far.
 int unresolved_contacts(const ContactMemory& memory);
 
+/// Sets memory.is_inside for every free vertex from its predicted position x + dt v at t1.
+void mark_inside(const model::ClothSystem& system, const obstacle::Obstacles& obstacles, const Vec3s& x, double t1,
+                 double dt, const Vec3s& v, ContactMemory& memory);
+
 /// Changes velocities v (m/s) of the free vertices so that x + dt v ends outside every obstacle at time t1
-/// by the cloth thickness. Friction acts on the inelastic part of the normal velocity change, the part that
-/// ends the approach. `memory` (reset at the start of a step) is shared by the step's passes. Vertices are
+/// by the cloth thickness. A point predicted below its target stops approaching the body (inelastic), then gets
+/// the position-only push still missing to the target. Friction acts on the inelastic part, the part that ends
+/// the approach. `memory` (reset at the start of a step) is shared by the step's passes. Vertices are
 /// independent, so this runs in parallel. With `only` non-empty, just the vertices it flags are visited.
 ContactReport respond_to_obstacles(const model::ClothSystem& system, const obstacle::Obstacles& obstacles,
                                    const std::vector<ContactSettings>& settings, const Vec3s& x, double t1, double dt,

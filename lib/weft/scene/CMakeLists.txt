@@ -1,1 +1,1 @@
-weft_module(scene DEPS weft::core nlohmann_json::nlohmann_json PRIVATE_DEPS assimp::assimp)
+weft_module(scene DEPS weft::core weft::character nlohmann_json::nlohmann_json PRIVATE_DEPS assimp::assimp)

@@ -93,7 +93,7 @@ std::vector<Cloth> read_cloths(ObjectReader& root) {
   return cloths;
 }
 
-std::vector<Obstacle> read_obstacles(ObjectReader& root) {
+std::vector<Obstacle> read_obstacles(ObjectReader& root, const Frames& frames, std::vector<std::string>& warnings) {
   const Document& doc = root.document();
   const nlohmann::json* list = root.find("obstacles");
   if (list == nullptr) return {};
@@ -102,7 +102,8 @@ std::vector<Obstacle> read_obstacles(ObjectReader& root) {
   std::vector<Obstacle> obstacles;
   std::vector<detail::NamedObject> names;
   for (std::size_t i = 0; i < list->size(); ++i) {
-    obstacles.push_back(detail::read_obstacle(doc, (*list)[i], detail::append_pointer(pointer, std::to_string(i))));
+    obstacles.push_back(
+        detail::read_obstacle(doc, (*list)[i], detail::append_pointer(pointer, std::to_string(i)), frames, warnings));
     names.push_back({obstacles.back().name, obstacles.back().pointer});
   }
   detail::check_unique_names(doc, names, "obstacle");
@@ -139,7 +140,7 @@ Scene load_scene_text(const std::string& text, const std::string& path, const st
   scene.gravity = root.vec3_or("gravity", scene.gravity);
   scene.solver = read_solver(root);
   scene.cloths = read_cloths(root);
-  scene.obstacles = read_obstacles(root);
+  scene.obstacles = read_obstacles(root, scene.frames, scene.warnings);
   scene.output = read_output(root, path);
   root.finish();
   return scene;

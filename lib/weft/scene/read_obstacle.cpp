@@ -1,7 +1,7 @@
 #include "weft/scene/read_obstacle.hpp"
 
 #include "weft/scene/json_reader.hpp"
-#include "weft/scene/read_mesh_file.hpp"
+#include "weft/scene/read_mesh_shape.hpp"
 #include "weft/scene/read_name.hpp"
 #include "weft/scene/read_placement.hpp"
 
@@ -9,7 +9,7 @@ namespace weft::scene::detail {
 
 namespace {
 
-Shape read_shape(ObjectReader& obstacle) {
+Shape read_shape(ObjectReader& obstacle, const Frames& frames, std::vector<std::string>& warnings) {
   const Document& doc = obstacle.document();
   ObjectReader r = obstacle.object("shape", {"sphere", "plane", "box", "mesh"});
   Shape shape;
@@ -24,13 +24,8 @@ Shape read_shape(ObjectReader& obstacle) {
     shape.kind = Shape::Kind::kPlane;
     plane.finish();
   } else if (kind == "mesh") {
-    ObjectReader mesh = r.object("mesh", {"file", "voxel_size", "half_width"});
-    shape.kind = Shape::Kind::kMesh;
-    const TriangleMesh m = read_mesh_file(mesh, shape.file);
-    shape.vertices = m.positions;
-    shape.triangles = m.triangles;
-    shape.voxel_size = mesh.number_or("voxel_size", 0.0, Range::greater(0.0));
-    shape.half_width = mesh.number_or("half_width", 3.0, Range::at_least(1.0));
+    ObjectReader mesh = r.object("mesh", {"file", "pattern", "animation", "sdf"});
+    read_mesh_shape(mesh, frames, shape, warnings);
     mesh.finish();
   } else {
     ObjectReader box = r.object("box", {"size"});
@@ -46,24 +41,29 @@ Shape read_shape(ObjectReader& obstacle) {
 
 }  // namespace
 
-Obstacle read_obstacle(const Document& doc, const nlohmann::json& value, const std::string& pointer) {
-  ObjectReader r(doc, value, pointer, {"name", "shape", "transform", "motion", "friction", "tau"});
+Obstacle read_obstacle(const Document& doc, const nlohmann::json& value, const std::string& pointer,
+                       const Frames& frames, std::vector<std::string>& warnings) {
+  ObjectReader r(doc, value, pointer, {"name", "shape", "transform", "motion", "friction", "tau", "forecasting"});
   Obstacle obstacle;
   obstacle.pointer = pointer;
   obstacle.name = read_name(r);
-  obstacle.shape = read_shape(r);
+  obstacle.shape = read_shape(r, frames, warnings);
   const Placement placement = read_transform(doc, r.find("transform"), r.pointer_of("transform"));
   obstacle.placement.rotation = placement.rotation;
   obstacle.placement.translation = placement.translation;
   // A rigid Pose has no scale: it goes into the shape's dimensions (a plane has none).
   obstacle.shape.radius *= placement.scale;
   obstacle.shape.size *= placement.scale;
+  obstacle.shape.scale = placement.scale;
   for (Vec3& v : obstacle.shape.vertices) v *= placement.scale;
+  for (Vec3s& frame : obstacle.shape.sequence)
+    for (Vec3& v : frame) v *= placement.scale;
   if (const nlohmann::json* motion = r.find("motion")) {
     obstacle.motion = read_motion(doc, *motion, r.pointer_of("motion"));
   }
   obstacle.friction = r.optional_number("friction", Range::at_least(0.0));
   obstacle.tau = r.optional_number("tau", Range::greater(0.0));
+  obstacle.is_forecasting = r.boolean_or("forecasting", true);
   r.finish();
   return obstacle;
 }

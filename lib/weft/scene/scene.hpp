@@ -1,10 +1,12 @@
 #pragma once
 // Plain scene data, as loaded and resolved from a JSON scene file (scenes/README.md documents every key).
 // Everything here is SI and in world coordinates; the loader has applied transforms and presets.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "weft/character/skinned_mesh.hpp"
 #include "weft/core/transform.hpp"
 #include "weft/core/types.hpp"
 
@@ -80,11 +82,20 @@ struct Shape {
   Kind kind = Kind::kPlane;
   double radius = 0.0;       ///< m, sphere
   Vec3 size = Vec3::Zero();  ///< m, box edge lengths (full size, centred at the origin)
-  std::string file;          ///< mesh: the file as written in the scene
-  Vec3s vertices;            ///< mesh: #V x 3, m, local coordinates (scale applied)
+  std::string file;          ///< mesh: the file or the sequence pattern as written in the scene
+  Vec3s vertices;            ///< mesh: #V x 3, m, local coordinates (scale applied); deforming: at time 0
   Tris triangles;            ///< mesh
-  double voxel_size = 0.0;   ///< mesh: m, SDF voxel edge; 0 means bounding-box diagonal / 256
-  double half_width = 3.0;   ///< mesh: SDF band half-width, voxels
+  double scale = 1.0;        ///< mesh: the transform's scale, already applied to `vertices` and `sequence`
+  /// mesh with skinned animation (the file's bones and the chosen animation); null for a static mesh
+  std::shared_ptr<const character::SkinnedMesh> skin;
+  /// mesh sequence: local positions (scale applied) at frames start, start + 1, ..., end
+  std::vector<Vec3s> sequence;
+  /// mesh with "cap_holes": the boundary loops closed by fans (scene/mesh_topology.hpp); their cap vertices come
+  /// last in `vertices` and `sequence`, and follow the loops' means when the mesh deforms
+  std::vector<std::vector<int>> cap_loops;
+  double voxel_size = 0.0;  ///< mesh: m, SDF voxel edge; 0: derived (obstacle/build.cpp)
+  double half_width = 0.0;  ///< mesh: SDF band half-width, voxels; 0: derived
+  bool is_deforming() const { return skin != nullptr || !sequence.empty(); }
 };
 
 /// A rigid obstacle: `shape` in local coordinates, placed by `placement` (scale applied to the shape
@@ -97,6 +108,7 @@ struct Obstacle {
   Motion motion;
   std::optional<double> friction;  ///< Coulomb coefficient; unset: the touching cloth's material friction
   std::optional<double> tau;       ///< m, forecasting band; unset: twice the touching cloth's thickness
+  bool is_forecasting = true;      ///< false: plain projection onto the thickness (for comparison)
 };
 
 struct Output {
@@ -113,6 +125,8 @@ struct Scene {
   std::vector<Cloth> cloths;
   std::vector<Obstacle> obstacles;
   Output output;
+  /// Located warnings for the user ("path:line:column: pointer: warning: ..."), e.g. an open obstacle mesh.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace weft::scene

@@ -29,9 +29,16 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
   p.substeps_per_frame = std::ceil(1.0 / scene.frames.fps / p.dt);
 
   const bool has_obstacles = !scene.obstacles.empty();
-  const long mesh_obstacles =
-      std::count_if(scene.obstacles.begin(), scene.obstacles.end(),
-                    [](const scene::Obstacle& o) { return o.shape.kind == scene::Shape::Kind::kMesh; });
+  long mesh_obstacles = 0, deforming = 0;
+  for (const scene::Obstacle& o : scene.obstacles) {
+    mesh_obstacles += o.shape.kind == scene::Shape::Kind::kMesh;
+    deforming += o.shape.is_deforming();
+  }
+  const std::string fields =
+      std::to_string(mesh_obstacles) + " OpenVDB narrow-band distance fields" +
+      (deforming == 0 ? ", built once"
+                      : " (" + std::to_string(deforming) +
+                            " deforming: rebuilt every frame for the parts the cloth can reach, interpolated in time)");
   p.stages = {
       {"modelling", true,
        "membrane stretch/shear on " + std::to_string(p.triangles) + " triangles, bending on " +
@@ -42,9 +49,7 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
       {"obstacle contact", has_obstacles,
        has_obstacles ? std::to_string(scene.obstacles.size()) + " obstacles, forecasting + Coulomb friction"
                      : "left out: no obstacles"},
-      {"mesh obstacle SDF", mesh_obstacles > 0,
-       mesh_obstacles > 0 ? std::to_string(mesh_obstacles) + " OpenVDB narrow-band distance fields, built once"
-                          : "left out: no mesh obstacles"},
+      {"mesh obstacle SDF", mesh_obstacles > 0, mesh_obstacles > 0 ? fields : "left out: no mesh obstacles"},
       {"self-collision", false, "left out: solver.self_collision is false"},
       {"hdf5 cache", scene.output.hdf5, scene.output.hdf5 ? "cache.h5" : "left out: output.hdf5 is false"},
       {"obj sequence", scene.output.obj,

@@ -78,6 +78,15 @@ cache::FrameRecord record_of(int frame, double time, double wall, int substeps, 
   return r;
 }
 
+// Distance-field work of the frame, only for scenes with mesh obstacles.
+void add_field_stats(World& world, cache::FrameRecord& r) {
+  const obstacle::FieldStats total = world.take_field_stats();
+  if (!total.has_field) return;
+  r.extra["sdf_builds"] = total.builds;
+  r.extra["sdf_build_seconds"] = total.build_seconds;
+  r.extra["sdf_voxels"] = total.voxels;
+}
+
 }  // namespace
 
 RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const FrameObserver& on_frame) {
@@ -97,6 +106,9 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
     cache::FrameRecord r = record_of(frame, world.state().t, wall, a.substeps, q);
     r.extra["rejected_steps"] = a.rejections;
     r.extra["cg_iterations"] = a.cg_iterations;
+    r.extra["strain_exceeded_steps"] = a.strain_exceeded_steps;
+    r.extra["unresolved_contact_steps"] = a.unresolved_steps;
+    add_field_stats(world, r);
     writer.write(frame, world.state().t, world);
     log.add_frame(r);
     ++result.frames_written;

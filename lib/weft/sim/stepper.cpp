@@ -14,24 +14,50 @@ Stepper::Stepper(World& world) : world_(world), dt_(std::min(world.solver().dt_m
 double Stepper::dt_cap() const {
   double speed = 0.0;
   for (const Vec3& v : world_.state().v) speed = std::max(speed, v.norm());
-  const double by_displacement = speed > 0.0 ? world_.max_step_displacement() / speed : world_.solver().dt_max;
-  return std::min({world_.solver().dt_max, world_.stable_dt(), by_displacement});
+  const double dt_max = world_.solver().dt_max;
+  const double by_displacement = speed > 0.0 ? world_.max_step_displacement() / speed : dt_max;
+  // Obstacles obey the same bound near the cloth, so a fast body cannot pass through it within a step.
+  const double t = world_.state().t;
+  const double obstacle_speed = world_.obstacle_speed(t, t + dt_max);
+  const double by_obstacle = obstacle_speed > 0.0 ? world_.max_step_displacement() / obstacle_speed : dt_max;
+  return std::min({dt_max, world_.stable_dt(), by_displacement, by_obstacle});
 }
 
 AdvanceReport Stepper::advance_to(double t_end, int frame) {
   AdvanceReport report;
   report.dt_smallest = std::numeric_limits<double>::infinity();
   const double dt_min = world_.solver().dt_min;
+  // Strain or contact failures that halving dt does not cure (a pinch): after kRetries halvings in a row the step
+  // goes back to the dt before them and is taken non-strictly, and so are the rest of the frame's steps.
+  int held_rejections = 0;
+  double dt_before_held = 0.0;
+  bool is_strict = true;
   while (world_.state().t < t_end) {
     const double t = world_.state().t;
-    double dt = std::min(dt_, dt_cap());
+    world_.prepare(t, t_end);  // fields for this frame interval, before dt reads the obstacles' speed
+    const double cap = dt_cap();
+    if (!(cap >= dt_min)) {  // also NaN: a state so fast that no allowed step can follow it
+      std::ostringstream m;
+      m << "the displacement bound needs dt " << cap << " s, below solver.dt_min " << dt_min
+        << " s (a vertex or obstacle moves too fast)";
+      throw SimulationError(m.str(), frame, t, "time step");
+    }
+    double dt = std::min(dt_, cap);
     // Land exactly on the frame; fold a sliver of under 1% of dt into this step.
     const double t1 = (t_end - t <= dt * 1.01) ? t_end : t + dt;
-    const StepReport step = world_.step(t1);
+    const StepReport step = world_.step(t1, is_strict);
     report.cg_iterations += step.cg_iterations;
     if (!step.is_accepted) {
       ++report.rejections;
+      const bool is_held = step.failed_stage == "strain limit" || step.failed_stage == "obstacle contact";
+      if (is_held && held_rejections == 0) dt_before_held = t1 - t;
+      held_rejections = is_held ? held_rejections + 1 : 0;
       dt_ = 0.5 * (t1 - t);
+      if (held_rejections == kRetries) {
+        is_strict = false;
+        dt_ = dt_before_held;
+        continue;
+      }
       if (dt_ < dt_min) {
         std::ostringstream m;
         m << "step rejected at dt " << (t1 - t) << " s and halving would go below solver.dt_min " << dt_min
@@ -41,6 +67,9 @@ AdvanceReport Stepper::advance_to(double t_end, int frame) {
       continue;
     }
     ++report.substeps;
+    report.strain_exceeded_steps += step.is_strain_exceeded;
+    report.unresolved_steps += step.unresolved_contacts > 0;
+    held_rejections = 0;
     report.dt_smallest = std::min(report.dt_smallest, t1 - t);
     dt_ = std::min(2.0 * dt_, world_.solver().dt_max);  // grow back after success
   }

@@ -10,6 +10,8 @@ struct AdvanceReport {
   int rejections = 0;      ///< rejected steps (each halved dt)
   double dt_smallest = 0;  ///< s
   int cg_iterations = 0;
+  int strain_exceeded_steps = 0;  ///< steps accepted with strain over the limit (see kRetries)
+  int unresolved_steps = 0;       ///< steps accepted with vertices left inside an obstacle
 };
 
 class Stepper {
@@ -20,6 +22,11 @@ class Stepper {
   AdvanceReport advance_to(double t_end, int frame);
   /// The dt the next step will try, s.
   double dt() const { return dt_; }
+  /// Halvings a step gets for strain or contact alone before the frame goes on non-strictly (World::step): when
+  /// contact holds an edge stretched or pinches a vertex between two parts of a body, no dt helps, and the shot
+  /// must not fail for it. These steps go into run.json, and the frame's quality check still sees the strain and
+  /// the penetration.
+  static constexpr int kRetries = 3;
 
  private:
   double dt_cap() const;

@@ -32,6 +32,7 @@ World::World(const scene::Scene& scene)
   for (const scene::Obstacle& o : scene.obstacles) {
     response::ContactSettings c;
     if (o.friction) c.friction = *o.friction;
+    c.is_forecasting = o.is_forecasting;
     if (o.tau) {
       c.tau = *o.tau;
       for (const scene::Cloth& cloth : scene.cloths)
@@ -40,6 +41,7 @@ World::World(const scene::Scene& scene)
                            "' (" + std::to_string(cloth.material.thickness) + " m), got " + std::to_string(c.tau));
     }
     contact_.push_back(c);
+    obstacle_pointers_.push_back(o.pointer);
   }
   for (size_t ci = 0; ci < scene.cloths.size(); ++ci) {
     const int first = system_.cloths[ci].first_vertex;
@@ -65,7 +67,56 @@ World::World(const scene::Scene& scene)
                         model::stable_timestep(model::stability_limits(system_), solver_.cfl, solver_.strain_limit));
   max_step_displacement_ =
       solver_.max_step_displacement > 0.0 ? solver_.max_step_displacement : 0.5 * system_.shortest_edge;
+  for (size_t k = 0; k < contact_.size(); ++k)
+    for (const scene::Cloth& cloth : scene.cloths)
+      widest_band_ = std::max(widest_band_, contact_[k].tau > 0.0 ? contact_[k].tau : 2.0 * cloth.material.thickness);
   forces_.elastic(state_.x, f_elastic_);
+  prepare(0.0, 0.0);
+}
+
+void World::prepare(double t0, double t1) {
+  if (obstacles_.empty()) return;
+  const Box3 box = reach(t1 - t0);
+  for (size_t k = 0; k < obstacles_.size(); ++k) {
+    try {
+      obstacles_[k]->prepare(t0, t1, box);
+    } catch (const InputError& e) {  // a deforming mesh that turns bad (a frame of a sequence)
+      throw InputError(obstacle_pointers_[k] + "/shape/mesh: " + e.what());
+    }
+  }
+}
+
+obstacle::FieldStats World::take_field_stats() {
+  obstacle::FieldStats total;
+  for (auto& o : obstacles_) {
+    const obstacle::FieldStats s = o->take_field_stats();
+    total.has_field = total.has_field || s.has_field;
+    total.builds += s.builds;
+    total.build_seconds += s.build_seconds;
+    total.voxels += s.voxels;
+  }
+  return total;
+}
+
+Box3 World::reach(double duration) const {
+  Box3 box;
+  double speed = 0.0;
+  for (int i = 0; i < system_.vertex_count; ++i) {
+    box.extend(state_.x[i]);
+    speed = std::max(speed, state_.v[i].norm());
+  }
+  const double margin =
+      (speed + 0.5 * gravity_.norm() * duration) * duration + 2.0 * max_step_displacement_ + widest_band_;
+  box.min().array() -= margin;
+  box.max().array() += margin;
+  return box;
+}
+
+double World::obstacle_speed(double t0, double t1) const {
+  const Box3 box = reach(t1 - t0);
+  double speed = 0.0;
+  for (const auto& o : obstacles_) speed = std::max(speed, o->max_speed(box, t0, t1));
+  return speed;
 }
 
 void World::pin_velocities(double t0, double t1, Vec3s& v_half, Vec3s& v_end) const {
@@ -91,25 +142,26 @@ Vec3s World::explicit_forces(const Vec3s& v) {
   return f;
 }
 
-StepReport World::step(double t1) {
+StepReport World::step(double t1, bool is_strict) {
   const State start = state_;
   const Vec3s warm_start_at_start = warm_start_;
   const double dt = t1 - state_.t;
   Vec3s pin_half(system_.vertex_count, Vec3::Zero()), pin_end(system_.vertex_count, Vec3::Zero()), v_half;
   pin_velocities(state_.t, t1, pin_half, pin_end);
+  prepare(state_.t, t1);
 
   // Predict: elastic forces and bending damping at x_n explicitly, membrane damping implicitly
   // (Bridson et al. 2003, Sec. 4, step 1).
   const integrate::SolveReport first = half_step(dt, state_.v, pin_half, v_half);
   // Respond: obstacle contact with interface forecasting, alternated with strain limiting (step 2).
-  const int unresolved = respond_and_limit(t1, dt, v_half);
+  const int unresolved = respond_and_limit(t1, dt, v_half, is_strict);
   // Advance positions; the contact's position correction is not kept as velocity (step 3).
   advance(t1, dt, v_half);
   // Correct: elastic forces at x_{n+1}, membrane damping implicit again (step 4).
   forces_.elastic(state_.x, f_elastic_);
   const integrate::SolveReport second = half_step(dt, v_half, pin_end, state_.v);
 
-  StepReport report = judge(first, second, unresolved);
+  StepReport report = judge(first, second, unresolved, is_strict);
   if (!report.is_accepted) {
     state_ = start;
     warm_start_ = warm_start_at_start;
@@ -124,34 +176,46 @@ integrate::SolveReport World::half_step(double dt, const Vec3s& v_in, const Vec3
                                      solver_.cg_tolerance, solver_.cg_max_iterations, solve_work_, warm_start_, v_out);
 }
 
-int World::respond_and_limit(double t1, double dt, Vec3s& v) {
+int World::respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict) {
   const int n = system_.vertex_count;
   contact_memory_.reset(n, obstacles_.size());
   std::vector<char> everyone, touched;  // after the first round only what strain limiting moved
   for (int round = 0; round < kRespondRounds; ++round) {
     respond(t1, dt, round == 0 ? everyone : touched, v);
     touched.assign(n, 0);
-    const integrate::StrainReport strain = integrate::limit_strain(
-        system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, contact_memory_.normal, touched, v);
+    const integrate::StrainReport strain =
+        integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations,
+                                contact_memory_.normal, touched, v, contact_memory_.push);
     if (strain.corrected_edges == 0) break;
     if (round + 1 == kRespondRounds) respond(t1, dt, touched, v);  // the last word is non-penetration
   }
-  return obstacles_.empty() ? 0 : response::unresolved_contacts(contact_memory_);
+  if (obstacles_.empty()) return 0;
+  if (!is_strict) {
+    // No dt resolved this step (a pinch): the strain limit gets the last word, unblocked by contact, so the cloth
+    // cannot be stretched without bound between two moving parts; what is left inside is counted, and the next
+    // steps push it out.
+    touched.assign(n, 0);
+    integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, {}, touched, v,
+                            contact_memory_.push);
+    response::mark_inside(system_, obstacles_, state_.x, t1, dt, v, contact_memory_);
+  }
+  return response::unresolved_contacts(contact_memory_);
 }
 
 void World::advance(double t1, double dt, Vec3s& v) {
   for (int i = 0; i < system_.vertex_count; ++i) state_.x[i] += dt * v[i];
-  if (!obstacles_.empty())
-    for (int i = 0; i < system_.vertex_count; ++i) v[i] -= contact_memory_.push[i];
+  for (int i = 0; i < system_.vertex_count; ++i) v[i] -= contact_memory_.push[i];
   state_.t = t1;
 }
 
-StepReport World::judge(const integrate::SolveReport& first, const integrate::SolveReport& second,
-                        int unresolved) const {
+StepReport World::judge(const integrate::SolveReport& first, const integrate::SolveReport& second, int unresolved,
+                        bool is_strict) const {
   StepReport report;
   report.cg_iterations = first.iterations + second.iterations;
   report.max_strain = integrate::max_edge_strain(system_, state_.x);
-  if (unresolved > 0) {
+  report.unresolved_contacts = unresolved;
+  report.is_strain_exceeded = report.max_strain > solver_.strain_limit * 1.01;
+  if (unresolved > 0 && is_strict) {
     report.failed_stage = "obstacle contact";
     report.detail = std::to_string(unresolved) + " vertices still inside an obstacle";
   } else if (!(is_finite(state_.x) && is_finite(state_.v))) {
@@ -161,7 +225,7 @@ StepReport World::judge(const integrate::SolveReport& first, const integrate::So
     report.failed_stage = "integrate";
     report.detail = "damping solve did not converge (relative residual " +
                     std::to_string(std::max(first.relative_residual, second.relative_residual)) + ")";
-  } else if (report.max_strain > solver_.strain_limit * 1.01) {
+  } else if (report.is_strain_exceeded && is_strict) {
     // 1% of the limit absorbs the last contact pass's small moves along the normal.
     report.failed_stage = "strain limit";
     report.detail =

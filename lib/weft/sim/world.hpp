@@ -28,6 +28,8 @@ struct StepReport {
   std::string detail;
   int cg_iterations = 0;
   double max_strain = 0.0;
+  bool is_strain_exceeded = false;  ///< strain over the limit (accepted only by step(t1, false))
+  int unresolved_contacts = 0;      ///< vertices left inside an obstacle (accepted only by step(t1, false))
 };
 
 /// A pin group: vertices held at the rigid motion of their rest positions.
@@ -41,8 +43,10 @@ class World {
   /// Builds the world from a resolved scene. Throws InputError for what the scene cannot run.
   explicit World(const scene::Scene& scene);
 
-  /// Advances the state from t to t1 (s) in one step; on failure restores the state and says why.
-  StepReport step(double t1);
+  /// Advances the state from t to t1 (s) in one step; on failure restores the state and says why. With
+  /// `is_strict` false, strain over the limit and vertices left inside an obstacle are reported instead of
+  /// rejecting the step: the stepper's way out when no dt helps, e.g. cloth pinched between an arm and the body.
+  StepReport step(double t1, bool is_strict = true);
 
   const State& state() const { return state_; }
   const model::ClothSystem& system() const { return system_; }
@@ -50,8 +54,18 @@ class World {
   const scene::Solver& solver() const { return solver_; }
   /// Largest stable dt of the explicit elastic step, s (cfl included).
   double stable_dt() const { return stable_dt_; }
-  /// Bound on the distance a vertex may travel in one step, m.
+  /// Bound on the distance a vertex may travel in one step, m; obstacle surfaces near the cloth too.
   double max_step_displacement() const { return max_step_displacement_; }
+  /// Where the cloth can be during [t, t + duration] from the current state (m): its bounding box grown by the
+  /// distance the fastest vertex covers in that time under gravity, twice the step displacement bound and the
+  /// widest contact band. Obstacles prepare their fields for this region.
+  Box3 reach(double duration) const;
+  /// The obstacles' field builds since the last call, and the voxels they hold, summed.
+  obstacle::FieldStats take_field_stats();
+  /// Lets every obstacle build what a step within [t0, t1] (s) needs around reach(); step() calls it too.
+  void prepare(double t0, double t1);
+  /// The largest surface speed of any obstacle inside the reach of [t0, t1], m/s; needs prepare(t0, t1).
+  double obstacle_speed(double t0, double t1) const;
 
  private:
   void pin_velocities(double t0, double t1, Vec3s& v_half, Vec3s& v_end) const;
@@ -59,15 +73,17 @@ class World {
   Vec3s explicit_forces(const Vec3s& v);  // elastic at state_.x plus bending damping at v
   // The stages of step(), in order.
   integrate::SolveReport half_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out);
-  int respond_and_limit(double t1, double dt, Vec3s& v);  // returns the vertices left inside an obstacle
+  int respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict);  // returns the vertices left inside
   void advance(double t1, double dt, Vec3s& v);
-  StepReport judge(const integrate::SolveReport& first, const integrate::SolveReport& second, int unresolved) const;
+  StepReport judge(const integrate::SolveReport& first, const integrate::SolveReport& second, int unresolved,
+                   bool is_strict) const;
 
   model::ClothSystem system_;
   model::InternalForces forces_;
   obstacle::Obstacles obstacles_;
   std::vector<response::ContactSettings> contact_;
-  response::ContactMemory contact_memory_;  // per step, kept to avoid reallocation
+  std::vector<std::string> obstacle_pointers_;  ///< JSON pointers, for errors in prepare()
+  response::ContactMemory contact_memory_;      // per step, kept to avoid reallocation
   std::vector<PinTrack> pins_;
   scene::Solver solver_;
   Vec3 gravity_;
@@ -77,6 +93,7 @@ class World {
   Vec3s f_elastic_;   ///< elastic forces at state_.x (the damping operator is linearised there too)
   double stable_dt_ = 0.0;
   double max_step_displacement_ = 0.0;
+  double widest_band_ = 0.0;  ///< m, the largest contact tau of any obstacle and cloth
 };
 
 }  // namespace weft::sim

@@ -1,0 +1,1 @@
+weft_module(character DEPS weft::core PRIVATE_DEPS assimp::assimp TBB::tbb)

@@ -1,0 +1,17 @@
+#pragma once
+// The point of a triangle closest to a query point, with its barycentric coordinates: velocities of a deforming
+// surface are interpolated there (and sticky zones bind there).
+#include "weft/core/types.hpp"
+
+namespace weft::obstacle {
+
+struct TrianglePoint {
+  Vec3 point = Vec3::Zero();        ///< m
+  Vec3 barycentric = Vec3::Zero();  ///< weights of a, b, c; each >= 0, summing to 1
+};
+
+/// Closest point of triangle (a, b, c) to p, by the Voronoi regions of its vertices, edges and face (Ericson,
+/// Real-Time Collision Detection, 2005, Sec. 5.1.5). A degenerate triangle gives its closest vertex or edge point.
+TrianglePoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
+}  // namespace weft::obstacle
