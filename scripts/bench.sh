@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Benchmarks the shipped scenes and prints a table. Not a test: figures depend on the machine.
-# Usage: scripts/bench.sh [--threads N] [scene.json ...]   (default: every scenes/*.json)
+# Usage: scripts/bench.sh [--threads N] [scene.json ...]   (default: every scenes/*.json, then the SDF benchmark)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 threads=$(nproc)
@@ -11,7 +11,8 @@ scenes=("$@")
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-printf "%-28s %8s %7s %10s %10s %11s %14s %6s %10s\n" scene vertices frames wall_s ms/frame substeps/fr ns/vert/substep exit max_strain
+printf "%-28s %8s %7s %10s %10s %11s %14s %6s %10s %12s %10s\n" scene vertices frames wall_s ms/frame substeps/fr \
+  ns/vert/substep exit max_strain sdf_ms/frame sdf_Mvox
 for scene in "${scenes[@]}"; do
   name=$(basename "$scene" .json)
   vertices=$(build/bin/weft check "$scene" | sed -n 's/^cloths: [0-9]* (\([0-9]*\) vertices.*/\1/p')
@@ -27,8 +28,13 @@ wall = sum(f["wall_seconds"] for f in frames)
 steps = sum(f["substeps"] for f in frames)
 v = int(sys.argv[3])
 strain = max(f["max_strain"] for f in log["frames"])
-print("%-28s %8d %7d %10.2f %10.1f %11.1f %14.0f %6s %10.4f" % (
+# Distance-field builds (mesh obstacles only): per simulated frame, and the voxels held at the end.
+sdf = ("%12.1f %10.2f" % (1e3 * sum(f["sdf_build_seconds"] for f in frames) / max(len(frames), 1),
+                          log["frames"][-1]["sdf_voxels"] / 1e6)) if "sdf_voxels" in log["frames"][0] else "%12s %10s" % ("-", "-")
+print("%-28s %8d %7d %10.2f %10.1f %11.1f %14.0f %6s %10.4f %s" % (
     sys.argv[2], v, len(frames), wall, 1e3 * wall / max(len(frames), 1), steps / max(len(frames), 1),
-    1e9 * wall / max(steps * v, 1), sys.argv[4], strain))
+    1e9 * wall / max(steps * v, 1), sys.argv[4], strain, sdf))
 PY
 done
+# The distance-field build on its own: a 50,000-triangle mesh at 5 mm voxels, half-width 3 (issue 3's figure).
+if [ $# -eq 0 ]; then echo; scripts/bench_sdf.sh; fi

@@ -1,6 +1,5 @@
 // The CLI end to end: exit codes (README.md, "Exit codes"), messages that name the file and field, outputs.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,42 +8,16 @@
 #include <sstream>
 #include <string>
 
+#include "cli_util.hpp"
 #include "weft/cache/hdf5_reader.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result run_weft(const std::string& args) {
-  Result r;
-  const std::string command = std::string(WEFT_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(::testing::TempDir()) / "weft_cli_tests" / info->name();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-fs::path write(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path;
-}
+using weft::app::test::Result;
+using weft::app::test::run_weft;
+using weft::app::test::temp_dir;
+using weft::app::test::write;
 
 // A small valid scene: a 0.5 m sheet over a sphere, 3 frames. `material` and `extra` splice in variations.
 std::string scene_text(const std::string& material = R"("preset": "cotton")",
