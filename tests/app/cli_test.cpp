@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_util.hpp"
 #include "weft/cache/hdf5_reader.hpp"
@@ -34,6 +35,19 @@ std::string scene_text(const std::string& material = R"("preset": "cotton")",
   "output": {"dir": "unused", )" +
          output + R"(}
 })";
+}
+
+// Runs scene `text` in a fresh folder, expects exit `code` and each of `messages` in the output, and returns the
+// run.json it wrote (whose totals must carry the same exit code).
+nlohmann::json run_expecting(const std::string& text, int code, const std::vector<std::string>& messages) {
+  const fs::path dir = temp_dir();
+  const fs::path scene = write(dir / "s.json", text);
+  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, code) << r.output;
+  for (const std::string& m : messages) EXPECT_NE(r.output.find(m), std::string::npos) << m << " in " << r.output;
+  const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
+  EXPECT_EQ(log["totals"]["exit_code"], code);
+  return log;
 }
 
 TEST(Cli, VersionAndUsage) {
@@ -146,48 +160,29 @@ TEST(Cli, UnwritableOutputIsAnIoError) {
 
 TEST(Cli, PenetrationAtFrameEndExitsFour) {
   // A pinned vertex held inside the sphere cannot be pushed out: the quality check fails.
-  const fs::path dir = temp_dir();
   std::string text = scene_text();
   text.replace(text.find(R"("material")"), 0, R"("pins": [{"vertices": [14]}], )");
   text.replace(text.find("[0, 0.3, 0]"), 11, "[0, 0.15, 0]");
-  const fs::path scene = write(dir / "s.json", text);
-  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string());
-  EXPECT_EQ(r.exit_code, 4) << r.output;
-  EXPECT_NE(r.output.find("quality check failed"), std::string::npos) << r.output;
-  const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
-  EXPECT_EQ(log["totals"]["exit_code"], 4);
+  run_expecting(text, 4, {"quality check failed"});
 }
 
 TEST(Cli, ClothPulledBeyondTheStrainLimitFinishesWithExitFour) {
   // Two pins pulled apart to twice their distance: no dt keeps the edges within the strain limit, so after the
   // stepper's retries the frame goes on non-strictly; the shot finishes, run.json counts those steps, and the
   // quality check fails the run with exit 4.
-  const fs::path dir = temp_dir();
   std::string text = scene_text();
   text.replace(text.find(R"("material")"), 0,
                R"("pins": [{"vertices": [0]}, {"vertices": [5], "motion": [{"time": 0, "translate": [0, 0, 0]},
                   {"time": 0.05, "translate": [1, 0, 0]}]}], )");
-  const fs::path scene = write(dir / "s.json", text);
-  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string());
-  EXPECT_EQ(r.exit_code, 4) << r.output;
-  EXPECT_NE(r.output.find("quality check failed"), std::string::npos) << r.output;
-  const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
-  EXPECT_EQ(log["totals"]["exit_code"], 4);
+  const nlohmann::json log = run_expecting(text, 4, {"quality check failed"});
   EXPECT_GT(log["frames"][2]["strain_exceeded_steps"].get<int>(), 0);
 }
 
 TEST(Cli, SolverFailureBelowDtMinExitsOne) {
   // Gravity of 1e306 m/s^2: within a step the cloth is too fast for any dt above dt_min.
-  const fs::path dir = temp_dir();
   std::string text = scene_text();
   text.replace(text.find(R"("frames")"), 0, R"("solver": {"dt_min": 1e-5}, "gravity": [0, -1e306, 0], )");
-  const fs::path scene = write(dir / "s.json", text);
-  const Result r = run_weft("run " + scene.string() + " -o " + (dir / "out").string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("frame 2"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("below solver.dt_min"), std::string::npos) << r.output;
-  const nlohmann::json log = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
-  EXPECT_EQ(log["totals"]["exit_code"], 1);
+  run_expecting(text, 1, {"frame 2", "below solver.dt_min"});
 }
 
 TEST(Cli, SameCacheWhateverTheThreadCount) {

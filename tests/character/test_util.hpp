@@ -7,34 +7,16 @@
 #include <fstream>
 #include <string>
 
+#include "../support/files_and_tolerances.hpp"
 #include "weft/core/types.hpp"
 
 namespace weft::character::test {
 
-/// |actual - expected| <= abs + rel * |expected| in the Euclidean norm.
-inline ::testing::AssertionResult is_near(const Vec3& actual, const Vec3& expected, double abs, double rel) {
-  const double error = (actual - expected).norm();
-  if (error <= abs + rel * expected.norm()) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "(" << actual.transpose() << ") differs from (" << expected.transpose()
-                                       << ") by " << error << " (allowed abs " << abs << " + rel " << rel << ")";
-}
+using test_support::is_near;
+using test_support::write_file;
 
-/// A fresh, empty folder under ::testing::TempDir() named after the running test.
-inline std::string fresh_temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "weft_character_tests" /
-                                    (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
-
-/// Writes `text` to `path`.
-inline void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << "cannot write " << path;
-}
+/// A fresh, empty folder for the running test.
+inline std::string fresh_temp_dir() { return test_support::fresh_temp_dir("weft_character_tests"); }
 
 /// Bounding-box diagonal of `points`, m.
 inline double diagonal(const Vec3s& points) {

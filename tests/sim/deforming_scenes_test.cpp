@@ -68,31 +68,31 @@ Vec3 run_and_check(const scene::Scene& s) {
     const FrameQuality q = measure_frame(world);
     EXPECT_EQ(q.penetrating_vertices, 0) << "frame " << f;
   }
-  const Vec3 moved = centroid(world.state().x) - start;
-  std::printf("moved (%.5f, %.5f, %.5f) m\n", moved.x(), moved.y(), moved.z());
-  return moved;
+  return centroid(world.state().x) - start;
 }
 
 TEST(DeformingScenes, RisingSlabLiftsTheCloth) {
-  // 2 cm per frame up for 11 frames = 22 cm. The patch rests in the tau band (2 mm above 1 mm thickness) at the
-  // start and end; 3 mm is the band plus a voxel of field error.
+  // 2 cm per frame up for 11 frames = 22 cm. The patch starts 2 mm above the slab and rests in the contact band
+  // (0.32 to 0.64 mm for cotton) at the end: 2 mm of start offset, plus half a 1 cm voxel of field error, is the
+  // bound (measured: 1.5 mm short).
   const std::string dir = fresh_dir();
   write_slab_sequence(dir, Vec3(0.0, 0.02, 0.0));
   const Vec3 moved = run_and_check(slab_scene(dir, 0.3));
-  EXPECT_NEAR(moved.y(), 0.22, 0.003 + 0.005);
+  EXPECT_NEAR(moved.y(), 0.22, 0.002 + 0.005);
   EXPECT_NEAR(moved.x(), 0.0, 1e-3);
 }
 
 TEST(DeformingScenes, StaticFrictionCarriesTheClothSideways) {
   // The slab moves 1 cm per frame (0.24 m/s) along x from rest. Friction mu = 0.5 brings the patch to the slab's
   // speed after slipping v^2 / (2 mu g) = 5.9 mm (Coulomb, seed equation 3.12), then carries it: the patch moves
-  // 11 cm minus the slip. 4 mm allows for the onset within the first frame and the field's half voxel.
+  // 11 cm minus the slip. 4 mm allows for the onset within the first frame and the field error along the slab's
+  // flat top (measured: 0.8 mm short).
   const std::string dir = fresh_dir();
   write_slab_sequence(dir, Vec3(0.01, 0.0, 0.0));
   const Vec3 moved = run_and_check(slab_scene(dir, 0.5));
   const double slip = 0.24 * 0.24 / (2.0 * 0.5 * 9.81);
   EXPECT_NEAR(moved.x(), 0.11 - slip, 0.004);
-  EXPECT_NEAR(moved.y(), 0.0, 0.003);
+  EXPECT_NEAR(moved.y(), 0.0, 0.002 + 0.001);  // the 2 mm start offset settles into the band
 }
 
 }  // namespace
