@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of the weft CLI. Each returns the process exit code (README.md, "Exit codes").
 #include <string>
+#include <vector>
 
 namespace weft::app {
 
@@ -12,7 +13,16 @@ struct RunArgs {
   bool is_quiet = false;
 };
 
+struct CcdArgs {
+  std::vector<std::string> files;  ///< query CSVs
+  std::string truth;               ///< truth JSON of the single 6-column file; empty: the dataset's layout
+  std::string kind;                ///< "vf", "ee", or empty: from each path
+  double min_distance = 0.0;       ///< m
+  double tolerance = 1e-6;         ///< codomain tolerance of the inclusion test, m (collide::CcdSettings)
+};
+
 int run_command(const RunArgs& args);
 int check_command(const std::string& scene);
+int ccd_command(const CcdArgs& args);
 
 }  // namespace weft::app

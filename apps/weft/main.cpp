@@ -24,6 +24,17 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print its plan");
   check_cmd->add_option("scene", check_scene, "scene JSON file")->required();
 
+  weft::app::CcdArgs ccd;
+  CLI::App* ccd_cmd = app.add_subcommand("ccd", "run the continuous collision tests on benchmark queries");
+  ccd_cmd->add_option("files", ccd.files, "query CSV files")->required();
+  ccd_cmd->add_option("--truth", ccd.truth,
+                      "ground truth JSON of a 6-column file (default ../mma_bool/<stem>_mma_bool.json)");
+  ccd_cmd->add_option("--kind", ccd.kind, "vf or ee (default: from the path)")->check(CLI::IsMember({"vf", "ee"}));
+  ccd_cmd->add_option("--min-distance", ccd.min_distance, "report pairs closer than this, m (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  ccd_cmd->add_option("--tolerance", ccd.tolerance, "codomain tolerance, m (default 1e-6): smaller, fewer false alarms")
+      ->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -37,6 +48,7 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) return weft::app::run_command(run);
   if (*check_cmd) return weft::app::check_command(check_scene);
+  if (*ccd_cmd) return weft::app::ccd_command(ccd);
   std::cerr << app.help();
   return int(ExitCode::kBadInput);
 }

@@ -1,0 +1,22 @@
+#pragma once
+// The end-of-frame proof that cloth does not pass through itself: every pair of triangles that share no vertex,
+// tested exactly (triangle_intersection.hpp) after the BVH broad phase.
+#include <utility>
+#include <vector>
+
+#include "weft/core/types.hpp"
+
+namespace weft::collide {
+
+struct AuditReport {
+  int intersecting_pairs = 0;              ///< triangle pairs that share a point but no vertex
+  std::vector<std::pair<int, int>> pairs;  ///< those pairs (f < g), sorted
+  long long candidate_pairs = 0;           ///< box-overlapping pairs the exact test saw
+};
+
+/// Audits triangles (#F, of all cloths together, so cloth-cloth crossings count too) at positions x. Pairs that
+/// share a vertex are left out: they always touch, and a fold through a shared vertex is not a crossing of the
+/// surface's interior. Deterministic at any thread count.
+AuditReport audit_self_intersections(const Vec3s& x, const Tris& triangles);
+
+}  // namespace weft::collide

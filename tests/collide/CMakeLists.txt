@@ -1,0 +1,2 @@
+weft_test(collide)
+target_link_libraries(test_collide PRIVATE TBB::tbb)
