@@ -3,11 +3,6 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-// Boost's rational arithmetic trips GCC 12's maybe-uninitialized analysis inside its own headers.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/multiprecision/cpp_int.hpp>
-#pragma GCC diagnostic pop
 #include <cmath>
 #include <random>
 
@@ -18,21 +13,6 @@
 
 namespace weft::collide {
 namespace {
-
-using Rational = boost::multiprecision::cpp_rational;
-
-int exact_sign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  Rational m[3][3];
-  for (int k = 0; k < 3; ++k) {
-    m[0][k] = Rational(b[k]) - Rational(a[k]);
-    m[1][k] = Rational(c[k]) - Rational(a[k]);
-    m[2][k] = Rational(d[k]) - Rational(a[k]);
-  }
-  const Rational det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  return det > 0 ? 1 : (det < 0 ? -1 : 0);
-}
 
 TEST(Predicates, Orient3dSignConvention) {
   EXPECT_EQ(orient3d(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)), 1);  // on the normal's side
@@ -52,7 +32,7 @@ TEST(Predicates, Orient3dIsExactOnNearlyCoplanarPoints) {
     for (int j = 0; j < 64; ++j) {
       const Vec3 d(0.5 + i * eps, 0.5 + j * eps, 0.3);
       const int expected = i > j ? 1 : (i < j ? -1 : 0);
-      ASSERT_EQ(exact_sign(b, c, e, d), expected);
+      ASSERT_EQ(orient3d_exact(b, c, e, d), expected);
       ASSERT_EQ(orient3d(b, c, e, d), expected) << i << ", " << j;
       const double naive = (c - b).cross(e - b).dot(d - b);
       lost_by_doubles += (naive > 0 ? 1 : (naive < 0 ? -1 : 0)) != expected;
@@ -66,7 +46,7 @@ TEST(Predicates, Orient3dIsExactOnNearlyCoplanarPoints) {
     const Vec3 p = shift + Vec3(u(rng), u(rng), u(rng)), q = p + Vec3(u(rng), u(rng), u(rng)),
                r = p + Vec3(u(rng), u(rng), u(rng));
     const Vec3 d = p + u(rng) * (q - p) + u(rng) * (r - p);
-    ASSERT_EQ(orient3d(p, q, r, d), exact_sign(p, q, r, d)) << "trial " << trial;
+    ASSERT_EQ(orient3d(p, q, r, d), orient3d_exact(p, q, r, d)) << "trial " << trial;
   }
 }
 

@@ -4,25 +4,49 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 namespace weft::collide {
 
+Bvh::Bvh(std::vector<Box3> boxes) : boxes_(std::move(boxes)) { build_tree(); }
+
 Bvh::Bvh(const Vec3s& x, const Tris& triangles, double pad) {
-  const int n = static_cast<int>(triangles.size());
-  boxes_.resize(n);
-  std::vector<Vec3> centroids(n);
-  for (int f = 0; f < n; ++f) {
+  boxes_.resize(triangles.size());
+  for (size_t f = 0; f < triangles.size(); ++f) {
     Box3 b;
     for (int k = 0; k < 3; ++k) b.extend(x[triangles[f][k]]);
     b.min().array() -= pad;
     b.max().array() += pad;
     boxes_[f] = b;
-    centroids[f] = b.center();
   }
+  build_tree();
+}
+
+void Bvh::build_tree() {
+  const int n = static_cast<int>(boxes_.size());
+  std::vector<Vec3> centroids(n);
+  for (int f = 0; f < n; ++f) centroids[f] = boxes_[f].center();
   order_.resize(n);
   std::iota(order_.begin(), order_.end(), 0);
   nodes_.reserve(2 * (n / kLeafSize + 1));
   if (n > 0) build(0, n, centroids);
+}
+
+void Bvh::query(const Box3& box, std::vector<int>& out) const {
+  if (nodes_.empty()) return;
+  std::vector<int> stack = {0};
+  while (!stack.empty()) {
+    const Node& n = nodes_[stack.back()];
+    stack.pop_back();
+    if (!n.box.intersects(box)) continue;
+    if (n.left < 0) {
+      for (int i = n.first; i < n.first + n.count; ++i)
+        if (boxes_[order_[i]].intersects(box)) out.push_back(order_[i]);
+      continue;
+    }
+    stack.push_back(n.right);
+    stack.push_back(n.left);
+  }
 }
 
 int Bvh::build(int first, int count, const std::vector<Vec3>& centroids) {

@@ -1,6 +1,7 @@
 #pragma once
-// A bounding volume hierarchy of axis-aligned boxes over triangles (Bridson, Fedkiw, Anderson 2002, Sec. 5), built
-// by median splits, and its self-overlap traversal: the broad phase of the audit and of self-collision.
+// A bounding volume hierarchy of axis-aligned boxes (over triangles, edges or swept primitives) (Bridson, Fedkiw,
+// Anderson 2002, Sec. 5), built by median splits, and its self-overlap traversal: the broad phase of the audit and of
+// self-collision.
 #include <utility>
 #include <vector>
 
@@ -10,12 +11,17 @@ namespace weft::collide {
 
 class Bvh {
  public:
+  /// A hierarchy over `boxes` (item i is boxes[i]).
+  explicit Bvh(std::vector<Box3> boxes);
   /// Boxes of `triangles` over `x`, each grown by `pad` (m) on every side.
   Bvh(const Vec3s& x, const Tris& triangles, double pad);
 
-  /// Every pair (f, g), f < g, of triangles whose padded boxes overlap, sorted. The traversal runs in parallel; the
+  /// Every pair (f, g), f < g, of items whose boxes overlap, sorted. The traversal runs in parallel; the
   /// result does not depend on the thread count.
   std::vector<std::pair<int, int>> overlapping_pairs() const;
+
+  /// Items whose boxes overlap `box`, appended to `out` in tree order (deterministic).
+  void query(const Box3& box, std::vector<int>& out) const;
 
   int node_count() const { return static_cast<int>(nodes_.size()); }
 
@@ -26,14 +32,15 @@ class Bvh {
   struct Node {
     Box3 box;
     int left = -1, right = -1;  ///< children; -1 for a leaf
-    int first = 0, count = 0;   ///< leaf: triangles order_[first, first + count)
+    int first = 0, count = 0;   ///< leaf: items order_[first, first + count)
   };
+  void build_tree();
   int build(int first, int count, const std::vector<Vec3>& centroids);
   void pairs_within(int node, std::vector<std::pair<int, int>>& out) const;
   void pairs_between(int a, int b, std::vector<std::pair<int, int>>& out) const;
 
-  std::vector<Box3> boxes_;  ///< per triangle
-  std::vector<int> order_;   ///< triangle indices, grouped by leaf
+  std::vector<Box3> boxes_;  ///< per item
+  std::vector<int> order_;   ///< item indices, grouped by leaf
   std::vector<Node> nodes_;  ///< root at 0
 };
 

@@ -19,7 +19,9 @@ constexpr double kOrient2dBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
 
 int sign(const Rational& r) { return r > 0 ? 1 : (r < 0 ? -1 : 0); }
 
-int exact_orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+}  // namespace
+
+int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   Rational m[3][3];
   for (int k = 0; k < 3; ++k) {
     m[0][k] = Rational(b[k]) - Rational(a[k]);
@@ -31,8 +33,6 @@ int exact_orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
                        m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
   return sign(det);
 }
-
-}  // namespace
 
 int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   // Four points in one axis-aligned plane (a flat sheet at rest) are coplanar, exactly: skip the slow path.
@@ -49,7 +49,7 @@ int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   // det(a - d, b - d, c - d) = -det(b - a, c - a, d - a).
   if (det > kOrient3dBound * permanent) return -1;
   if (-det > kOrient3dBound * permanent) return 1;
-  return exact_orient3d(a, b, c, d);
+  return orient3d_exact(a, b, c, d);
 }
 
 int orient2d(const Vec3& a, const Vec3& b, const Vec3& c, int i, int j) {

@@ -11,6 +11,9 @@ namespace weft::collide {
 /// -1 on the other side, 0 when the four points are coplanar. Exact for finite input.
 int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
+/// The same sign by exact rational arithmetic alone (what orient3d falls back to), for checks of the filter.
+int orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
 /// Sign of the 2D determinant det[b - a, c - a] of the points' coordinates (i, j), exact: +1 counter-clockwise.
 int orient2d(const Vec3& a, const Vec3& b, const Vec3& c, int i, int j);
 
