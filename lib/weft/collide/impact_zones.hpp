@@ -1,0 +1,33 @@
+#pragma once
+// Rigid impact zones, the failsafe of Bridson, Fedkiw, Anderson 2002 (Sec. 7.4, after Provot 1997): vertices of
+// pairs that still collide are merged into zones that move rigidly through the step, with the linear and angular
+// momentum of their vertices (seed equations 3.13-3.17; the corrected angular velocity omega = I^-1 L).
+#include <vector>
+
+#include "weft/collide/step_collisions.hpp"
+#include "weft/core/types.hpp"
+
+namespace weft::collide {
+
+/// Replaces the velocities of `zone`'s vertices (indices into x, v, mass) by the rigid motion with the same total
+/// linear and angular momentum: v_i = v_cm + omega x (x_i - x_cm), omega = I^-1 L (seed equations 3.13-3.17).
+/// Vertices with infinite mass (mass <= 0 is taken as pinned) are not allowed here: the caller leaves zones with
+/// pinned vertices to the step's rejection. A zone whose inertia is singular (collinear vertices) takes the
+/// pseudo-inverse, which keeps the momentum the zone can carry.
+void make_rigid(const std::vector<int>& zone, const Vec3s& x, const std::vector<double>& mass, Vec3s& v);
+
+struct ZoneReport {
+  bool is_resolved = false;  ///< no pair collides any more
+  int iterations = 0;        ///< rounds of detect, merge, make rigid
+  int zones = 0;             ///< zones at the end
+  int zone_vertices = 0;     ///< vertices in zones at the end
+};
+
+/// The failsafe loop: detect colliding pairs over the step (x, x + dt v), merge the vertices of each pair and any
+/// zones they touch, make every zone rigid, repeat until none collides or `max_iterations` rounds have run
+/// (is_resolved false: the caller rejects the step and halves dt).
+ZoneReport resolve_with_impact_zones(const Vec3s& x, const Tris& triangles, const std::vector<Edge>& edges,
+                                     const std::vector<double>& mass, double dt, double min_distance,
+                                     int max_iterations, Vec3s& v);
+
+}  // namespace weft::collide
