@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "weft/core/check.hpp"
-#include "weft/obstacle/closest_point.hpp"
+#include "weft/core/closest_point.hpp"
 #include "weft/scene/mesh_topology.hpp"
 
 namespace weft::obstacle {
@@ -162,7 +162,7 @@ Sample DeformingObstacle::sample(const Vec3& x, double t) const {
     corner[k] = (1.0 - a) * s0.x[v] + a * s1.x[v];
     velocity[k] = (s1.x[v] - s0.x[v]) / settings_.sample_interval;
   }
-  const TrianglePoint c = closest_point_on_triangle(x, corner[0], corner[1], corner[2]);
+  const weft::TrianglePoint c = weft::closest_point_on_triangle(x, corner[0], corner[1], corner[2]);
   out.velocity = c.barycentric[0] * velocity[0] + c.barycentric[1] * velocity[1] + c.barycentric[2] * velocity[2];
   return out;
 }

@@ -1,6 +1,8 @@
-#include "weft/obstacle/closest_point.hpp"
+#include "weft/core/closest_point.hpp"
 
-namespace weft::obstacle {
+#include <algorithm>
+
+namespace weft {
 namespace {
 
 TrianglePoint at(const Vec3& a, const Vec3& b, const Vec3& c, double u, double v, double w) {
@@ -40,4 +42,35 @@ TrianglePoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3
   return at(a, b, c, 1 - v - w, v, w);
 }
 
-}  // namespace weft::obstacle
+}  // namespace weft
+
+namespace weft {
+
+SegmentPoints closest_points_on_segments(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  SegmentPoints out;
+  if (a <= 0.0 && e <= 0.0) return out;
+  if (a <= 0.0) {
+    out.u = std::clamp(f / e, 0.0, 1.0);
+    return out;
+  }
+  const double c = d1.dot(r);
+  if (e <= 0.0) {
+    out.s = std::clamp(-c / a, 0.0, 1.0);
+    return out;
+  }
+  const double b = d1.dot(d2), denom = a * e - b * b;
+  out.s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+  out.u = (b * out.s + f) / e;
+  if (out.u < 0.0) {
+    out.u = 0.0;
+    out.s = std::clamp(-c / a, 0.0, 1.0);
+  } else if (out.u > 1.0) {
+    out.u = 1.0;
+    out.s = std::clamp((b - c) / a, 0.0, 1.0);
+  }
+  return out;
+}
+
+}  // namespace weft

@@ -1,0 +1,32 @@
+#pragma once
+// Proximity repulsions between cloth primitives closer than the thickness (Bridson, Fedkiw, Anderson 2002, Sec.
+// 7.1-7.2): an inelastic impulse that stops the approach, a spring impulse proportional to the overlap but
+// limited so the pair separates by at most 10% of the overlap per step, and Coulomb friction (seed equation 3.12),
+// each spread over the vertices by the barycentric weights of the closest points.
+#include <vector>
+
+#include "weft/collide/step_collisions.hpp"
+#include "weft/core/types.hpp"
+
+namespace weft::collide {
+
+struct RepulsionSettings {
+  double thickness = 0.0;  ///< m: pairs closer than this are repelled
+  double stiffness = 0.0;  ///< N/m: the repulsion spring (Bridson et al. use the cloth's stretch stiffness)
+  double friction = 0.0;   ///< Coulomb coefficient between the layers
+};
+
+struct RepulsionReport {
+  int vertex_face = 0;  ///< vertex-triangle pairs repelled
+  int edge_edge = 0;    ///< edge-edge pairs repelled
+};
+
+/// Changes velocities v (m/s) of the mesh (`triangles`, `edges` at positions x, m) for every vertex-triangle and
+/// edge-edge pair that shares no vertex and is closer than settings.thickness. `mass` (kg) of 0 marks a pinned
+/// vertex (not moved). Pairs are handled one after another in a fixed order (deterministic); each impulse is equal
+/// and opposite over its pair, so linear momentum is kept.
+RepulsionReport apply_repulsions(const Vec3s& x, const Tris& triangles, const std::vector<Edge>& edges,
+                                 const std::vector<double>& mass, const RepulsionSettings& settings, double dt,
+                                 Vec3s& v);
+
+}  // namespace weft::collide

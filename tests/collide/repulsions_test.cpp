@@ -1,0 +1,86 @@
+// Proximity repulsions: approaching layers stop, resting ones separate gently, momentum is kept, friction holds.
+#include "weft/collide/repulsions.hpp"
+
+#include <gtest/gtest.h>
+
+namespace weft::collide {
+namespace {
+
+// Two 4 x 4 vertex patches (5 cm spacing), the upper `gap` m above the lower and shifted half a cell.
+struct TwoLayers {
+  Vec3s x, v;
+  Tris t;
+  std::vector<double> m;
+  TwoLayers(double gap, const Vec3& upper_velocity) {
+    for (int layer = 0; layer < 2; ++layer) {
+      const int base = static_cast<int>(x.size());
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          x.push_back(Vec3(0.05 * i + 0.025 * layer, gap * layer, 0.05 * j + 0.025 * layer));
+          v.push_back(layer == 1 ? upper_velocity : Vec3::Zero());
+        }
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const int a = base + 4 * i + j;
+          t.push_back({a, a + 4, a + 1});
+          t.push_back({a + 1, a + 4, a + 5});
+        }
+    }
+    m.assign(x.size(), 1e-4);
+  }
+  Vec3 momentum() const {
+    Vec3 p = Vec3::Zero();
+    for (size_t i = 0; i < v.size(); ++i) p += m[i] * v[i];
+    return p;
+  }
+};
+
+TEST(Repulsions, ApproachingLayersStopAndMomentumIsKept) {
+  TwoLayers s(5e-4, Vec3(0, -0.2, 0));  // 0.5 mm apart, closing at 0.2 m/s; thickness 1 mm
+  const Vec3 before = s.momentum();
+  const RepulsionReport r =
+      apply_repulsions(s.x, s.t, unique_edges(s.t), s.m, RepulsionSettings{1e-3, 100.0, 0.0}, 1e-3, s.v);
+  EXPECT_GT(r.vertex_face, 0);
+  // Equal and opposite impulses: linear momentum to round-off of ~1e-5 kg m/s sums.
+  EXPECT_LT((s.momentum() - before).norm(), 1e-18);
+  // The upper layer's approach has ended: mean vertical velocity of the upper layer >= that of the lower.
+  double upper = 0.0, lower = 0.0;
+  for (int i = 0; i < 16; ++i) lower += s.v[i].y() / 16;
+  for (int i = 16; i < 32; ++i) upper += s.v[i].y() / 16;
+  EXPECT_GE(upper - lower, -1e-12);
+}
+
+TEST(Repulsions, RestingLayersSeparateByAtMostATenthOfTheOverlapPerStep) {
+  // At rest 0.5 mm apart (overlap 0.5 mm of the 1 mm thickness) with a stiff spring: the limit 0.1 d / dt holds.
+  TwoLayers s(5e-4, Vec3::Zero());
+  const double dt = 1e-3;
+  apply_repulsions(s.x, s.t, unique_edges(s.t), s.m, RepulsionSettings{1e-3, 1e6, 0.0}, dt, s.v);
+  double fastest = 0.0;
+  for (int i = 0; i < 32; ++i) fastest = std::max(fastest, std::abs(s.v[i].y()));
+  EXPECT_GT(fastest, 0.0);
+  // A vertex collects impulses from up to ~6 pairs; each pair is limited to 0.1 * 0.5 mm / 1 ms = 0.05 m/s of
+  // relative velocity, so 6 x 0.05 bounds any vertex.
+  EXPECT_LE(fastest, 6 * 0.1 * 5e-4 / dt);
+}
+
+TEST(Repulsions, FrictionStopsSlidingBetweenPressedLayers) {
+  // Pressed together at 1 m/s and sliding at 0.1 m/s with mu = 0.5: mu * 1 m/s exceeds the slide, so it sticks.
+  TwoLayers s(5e-4, Vec3(0.1, -1.0, 0));
+  apply_repulsions(s.x, s.t, unique_edges(s.t), s.m, RepulsionSettings{1e-3, 0.0, 0.5}, 1e-3, s.v);
+  double upper = 0.0, lower = 0.0;
+  for (int i = 0; i < 16; ++i) lower += s.v[i].x() / 16;
+  for (int i = 16; i < 32; ++i) upper += s.v[i].x() / 16;
+  EXPECT_LT(std::abs(upper - lower), 0.1 * 0.1);  // most of the slide is gone
+}
+
+TEST(Repulsions, FarLayersAreLeftAlone) {
+  TwoLayers s(5e-3, Vec3(0, -0.2, 0));
+  const Vec3s before = s.v;
+  const RepulsionReport r =
+      apply_repulsions(s.x, s.t, unique_edges(s.t), s.m, RepulsionSettings{1e-3, 100.0, 0.3}, 1e-3, s.v);
+  EXPECT_EQ(r.vertex_face + r.edge_edge, 0);
+  EXPECT_EQ(s.v, before);
+}
+
+}  // namespace
+}  // namespace weft::collide
