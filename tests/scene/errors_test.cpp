@@ -332,16 +332,6 @@ TEST(SceneErrors, EmptyTextIsASyntaxError) {
             "a literal");
 }
 
-TEST(SceneErrors, SelfCollisionIsRefused) {
-  const std::string text = R"({
-  "frames": {"end": 10},
-  "solver": {"self_collision": true},
-  "cloths": []
-})";
-  EXPECT_EQ(input_error(text),
-            "scenes/x.json:3:32: /solver/self_collision: self-collision is not available in this version of weft");
-}
-
 TEST(SceneErrors, SolverRanges) {
   EXPECT_EQ(input_error(R"({"frames": {"end": 2}, "solver": {"dt_max": 0.01, "dt_min": 0.02}, "cloths": []})"),
             "scenes/x.json:1:61: /solver/dt_min: expected a number in (0, 0.01], got 0.02");

@@ -50,9 +50,6 @@ Solver read_solver(ObjectReader& root) {
   }
   solver.strain_limit = r.number_or("strain_limit", solver.strain_limit, Range::left_open(0.0, 1.0));
   solver.self_collision = r.boolean_or("self_collision", solver.self_collision);
-  if (solver.self_collision) {
-    root.document().fail(r.pointer_of("self_collision"), "self-collision is not available in this version of weft");
-  }
   solver.cfl = r.number_or("cfl", solver.cfl, Range::left_open(0.0, 1.0));
   solver.max_step_displacement =
       r.number_or("max_step_displacement", solver.max_step_displacement, Range::at_least(0.0));

@@ -12,6 +12,7 @@ FrameQuality measure_frame(const World& world) {
   FrameQuality q;
   const State& s = world.state();
   q.max_strain = integrate::max_edge_strain(world.system(), s.x);
+  if (world.self_contact()) q.self_intersections = world.self_contact()->intersections(s.x);
   if (world.obstacles().empty()) {
     q.min_obstacle_distance = std::numeric_limits<double>::quiet_NaN();
     return q;
@@ -30,7 +31,7 @@ FrameQuality measure_frame(const World& world) {
 }
 
 bool passes_quality(const FrameQuality& q, double strain_limit) {
-  return q.penetrating_vertices == 0 && q.max_strain <= strain_limit * 1.01;
+  return q.penetrating_vertices == 0 && q.max_strain <= strain_limit * 1.01 && q.self_intersections <= 0;
 }
 
 }  // namespace weft::sim

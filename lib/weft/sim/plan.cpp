@@ -50,7 +50,10 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
        has_obstacles ? std::to_string(scene.obstacles.size()) + " obstacles, forecasting + Coulomb friction"
                      : "left out: no obstacles"},
       {"mesh obstacle SDF", mesh_obstacles > 0, mesh_obstacles > 0 ? fields : "left out: no mesh obstacles"},
-      {"self-collision", false, "left out: solver.self_collision is false"},
+      {"self-collision", scene.solver.self_collision,
+       scene.solver.self_collision
+           ? "repulsions, conservative CCD, rigid impact zones; exact intersection audit per frame"
+           : "left out: solver.self_collision is false"},
       {"hdf5 cache", scene.output.hdf5, scene.output.hdf5 ? "cache.h5" : "left out: output.hdf5 is false"},
       {"obj sequence", scene.output.obj,
        scene.output.obj ? "obj/<cloth>.<frame>.obj" : "left out: output.obj is false"},

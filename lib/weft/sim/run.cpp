@@ -109,6 +109,7 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
     r.extra["strain_exceeded_steps"] = a.strain_exceeded_steps;
     r.extra["unresolved_contact_steps"] = a.unresolved_steps;
     add_field_stats(world, r);
+    if (q.self_intersections >= 0) r.extra["self_intersections"] = q.self_intersections;
     writer.write(frame, world.state().t, world);
     log.add_frame(r);
     ++result.frames_written;
@@ -117,6 +118,7 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
       std::ostringstream m;
       m << "frame " << frame << ": " << q.penetrating_vertices << " penetrating vertices, max strain " << q.max_strain
         << " (limit " << scene.solver.strain_limit << ")";
+      if (q.self_intersections > 0) m << ", " << q.self_intersections << " self-intersecting triangle pairs";
       result.quality_message = m.str();
     }
     if (on_frame) on_frame(r);

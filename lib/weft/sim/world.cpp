@@ -57,6 +57,7 @@ World::World(const scene::Scene& scene)
       pins_.push_back(std::move(track));
     }
   }
+  if (solver_.self_collision) self_contact_.emplace(system_);
   state_.x = system_.rest;
   state_.v.assign(system_.vertex_count, Vec3::Zero());
   for (const PinTrack& p : pins_)
@@ -155,13 +156,18 @@ StepReport World::step(double t1, bool is_strict) {
   const integrate::SolveReport first = half_step(dt, state_.v, pin_half, v_half);
   // Respond: obstacle contact with interface forecasting, alternated with strain limiting (step 2).
   const int unresolved = respond_and_limit(t1, dt, v_half, is_strict);
+  // Cloth-cloth contact last, as Bridson et al. 2002 order it: repulsions, then impact zones until none is left.
+  std::string self_contact_failure;
+  if (self_contact_ && !self_contact_->respond(state_.x, dt, contact_memory_.normal, v_half, self_contact_failure) &&
+      self_contact_failure.empty())
+    self_contact_failure = "cloth-cloth collisions left";
   // Advance positions; the contact's position correction is not kept as velocity (step 3).
   advance(t1, dt, v_half);
   // Correct: elastic forces at x_{n+1}, membrane damping implicit again (step 4).
   forces_.elastic(state_.x, f_elastic_);
   const integrate::SolveReport second = half_step(dt, v_half, pin_end, state_.v);
 
-  StepReport report = judge(first, second, unresolved, is_strict);
+  StepReport report = judge(first, second, unresolved, is_strict, self_contact_failure);
   if (!report.is_accepted) {
     state_ = start;
     warm_start_ = warm_start_at_start;
@@ -209,13 +215,16 @@ void World::advance(double t1, double dt, Vec3s& v) {
 }
 
 StepReport World::judge(const integrate::SolveReport& first, const integrate::SolveReport& second, int unresolved,
-                        bool is_strict) const {
+                        bool is_strict, const std::string& self_contact_failure) const {
   StepReport report;
   report.cg_iterations = first.iterations + second.iterations;
   report.max_strain = integrate::max_edge_strain(system_, state_.x);
   report.unresolved_contacts = unresolved;
   report.is_strain_exceeded = report.max_strain > solver_.strain_limit * 1.01;
-  if (unresolved > 0 && is_strict) {
+  if (!self_contact_failure.empty()) {
+    report.failed_stage = "self collision";
+    report.detail = self_contact_failure;
+  } else if (unresolved > 0 && is_strict) {
     report.failed_stage = "obstacle contact";
     report.detail = std::to_string(unresolved) + " vertices still inside an obstacle";
   } else if (!(is_finite(state_.x) && is_finite(state_.v))) {

@@ -2,6 +2,7 @@
 // The simulated world: cloth system, obstacles, pins, solver settings and the state, with one step of
 // Bridson, Marino, Fedkiw 2003. dt control and caching live outside (stepper.hpp, run.hpp).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "weft/obstacle/rigid_motion.hpp"
 #include "weft/response/obstacle_contact.hpp"
 #include "weft/scene/scene.hpp"
+#include "weft/sim/self_contact.hpp"
 
 namespace weft::sim {
 
@@ -50,6 +52,8 @@ class World {
 
   const State& state() const { return state_; }
   const model::ClothSystem& system() const { return system_; }
+  /// Cloth-cloth contact, when the scene asks for it.
+  const std::optional<SelfContact>& self_contact() const { return self_contact_; }
   const obstacle::Obstacles& obstacles() const { return obstacles_; }
   const scene::Solver& solver() const { return solver_; }
   /// Largest stable dt of the explicit elastic step, s (cfl included).
@@ -76,7 +80,7 @@ class World {
   int respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict);  // returns the vertices left inside
   void advance(double t1, double dt, Vec3s& v);
   StepReport judge(const integrate::SolveReport& first, const integrate::SolveReport& second, int unresolved,
-                   bool is_strict) const;
+                   bool is_strict, const std::string& self_contact_failure) const;
 
   model::ClothSystem system_;
   model::InternalForces forces_;
@@ -85,6 +89,7 @@ class World {
   std::vector<std::string> obstacle_pointers_;  ///< JSON pointers, for errors in prepare()
   response::ContactMemory contact_memory_;      // per step, kept to avoid reallocation
   std::vector<PinTrack> pins_;
+  std::optional<SelfContact> self_contact_;  ///< only with solver.self_collision
   scene::Solver solver_;
   Vec3 gravity_;
   State state_;
