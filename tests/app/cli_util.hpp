@@ -32,7 +32,9 @@ inline Result run_weft(const std::string& args) {
 
 inline fs::path temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(::testing::TempDir()) / "weft_cli_tests" / info->name();
+  // Suite and name: two suites may hold a test of the same name, and ctest runs them at once.
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / "weft_cli_tests" / (std::string(info->test_suite_name()) + "." + info->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -36,7 +36,8 @@ std::string num(double x) {
 // A fresh temporary folder for the current test.
 fs::path temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(::testing::TempDir()) / "weft_contact_tests" / info->name();
+  const fs::path dir = fs::path(::testing::TempDir()) / "weft_contact_tests" /
+                       (std::string(info->test_suite_name()) + "." + info->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

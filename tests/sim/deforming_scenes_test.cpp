@@ -19,8 +19,8 @@ constexpr double kFps = 24.0;
 
 std::string fresh_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "weft_sim_tests" / (std::string(info->name()));
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "weft_sim_tests" /
+                                    (std::string(info->test_suite_name()) + "." + info->name());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
