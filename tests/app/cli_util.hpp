@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 
+#include "../support/files_and_tolerances.hpp"
+
 namespace weft::app::test {
 
 namespace fs = std::filesystem;
@@ -30,15 +32,8 @@ inline Result run_weft(const std::string& args) {
   return r;
 }
 
-inline fs::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  // Suite and name: two suites may hold a test of the same name, and ctest runs them at once.
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / "weft_cli_tests" / (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh folder for the running test (suite and name: two suites may hold a test of the same name).
+inline fs::path temp_dir() { return test_support::fresh_temp_dir("weft_cli_tests"); }
 
 inline fs::path write(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;

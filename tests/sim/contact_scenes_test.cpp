@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../obstacle/sphere_meshes.hpp"
+#include "../support/files_and_tolerances.hpp"
 #include "weft/response/obstacle_contact.hpp"
 #include "weft/scene/load.hpp"
 #include "weft/sim/stepper.hpp"
@@ -34,14 +35,7 @@ std::string num(double x) {
 }
 
 // A fresh temporary folder for the current test.
-fs::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(::testing::TempDir()) / "weft_contact_tests" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path temp_dir() { return test_support::fresh_temp_dir("weft_contact_tests"); }
 
 void write_obj(const fs::path& file, const Vec3s& vertices, const Tris& triangles) {
   std::ofstream out(file);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "../support/files_and_tolerances.hpp"
 #include "weft/scene/load.hpp"
 #include "weft/sim/frame_quality.hpp"
 #include "weft/sim/stepper.hpp"
@@ -17,14 +18,7 @@ namespace {
 constexpr int kFrames = 12;
 constexpr double kFps = 24.0;
 
-std::string fresh_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "weft_sim_tests" /
-                                    (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+std::string fresh_dir() { return test_support::fresh_temp_dir("weft_sim_tests"); }
 
 // A closed slab 0.8 x 0.1 x 0.8 m, top face at y = 0, offset by `d` (m): one file per frame 1..kFrames.
 void write_slab_sequence(const std::string& dir, const Vec3& per_frame) {

@@ -125,6 +125,14 @@ void DeformingObstacle::prepare(double t0, double t1, const Box3& reach) {
   if (slots_[0]->k != k && slots_[1]->k == k) std::swap(slots_[0], slots_[1]);
   ensure(0, k, reach);
   ensure(1, k + 1, reach);
+  // Each part's fastest vertex over the interval, once per interval rather than in every max_speed call (a rebuild
+  // for a larger region keeps the sample positions).
+  if (speed_interval_ == k) return;
+  speed_interval_ = k;
+  part_speed_.assign(parts_.size(), 0.0);
+  for (size_t p = 0; p < parts_.size(); ++p)
+    for (int v : parts_[p].vertices)
+      part_speed_[p] = std::max(part_speed_[p], (slots_[1]->x[v] - slots_[0]->x[v]).norm() / settings_.sample_interval);
 }
 
 DeformingObstacle::Nearest DeformingObstacle::nearest(const Slot& slot, const Vec3& x) const {
@@ -172,11 +180,9 @@ double DeformingObstacle::max_speed(const Box3& reach, double t0, double /*t1*/)
   const Slot& s1 = *slots_[1];
   WEFT_CHECK(s0.k == sample_index(t0) && s1.k == s0.k + 1);
   double speed = 0.0;
-  for (size_t p = 0; p < parts_.size(); ++p) {
-    if (!s0.bounds[p].intersects(reach) && !s1.bounds[p].intersects(reach)) continue;
-    for (int v : parts_[p].vertices) speed = std::max(speed, (s1.x[v] - s0.x[v]).norm());
-  }
-  return speed / settings_.sample_interval;
+  for (size_t p = 0; p < parts_.size(); ++p)
+    if (s0.bounds[p].intersects(reach) || s1.bounds[p].intersects(reach)) speed = std::max(speed, part_speed_[p]);
+  return speed;
 }
 
 FieldStats DeformingObstacle::take_field_stats() {

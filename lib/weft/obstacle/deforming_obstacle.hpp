@@ -80,6 +80,8 @@ class DeformingObstacle final : public Obstacle {
   FieldSettings settings_;
   std::vector<Part> parts_;
   std::vector<std::unique_ptr<Slot>> slots_;  ///< two: samples k and k+1
+  std::vector<double> part_speed_;            ///< per part, its fastest vertex over the prepared interval, m/s
+  long speed_interval_ = -1;                  ///< the interval part_speed_ is for
   FieldStats pending_;
 };
 

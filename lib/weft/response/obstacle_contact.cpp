@@ -28,6 +28,13 @@ namespace {
 // such as where the head meets the shoulders), so the vertex is re-sampled until it stays put.
 constexpr int kVertexPasses = 4;
 
+// The point is inside some obstacle at time t1.
+bool is_inside_any(const obstacle::Obstacles& obstacles, const Vec3& point, double t1) {
+  for (const auto& o : obstacles)
+    if (o->sample(point, t1).phi < 0.0) return true;
+  return false;
+}
+
 struct VertexContact {
   const model::ClothSystem& s;
   const obstacle::Obstacles& obstacles;
@@ -72,11 +79,7 @@ struct VertexContact {
     return true;
   }
 
-  bool is_inside(const Vec3& x, const Vec3& v) const {
-    for (const auto& o : obstacles)
-      if (o->sample(x + dt * v, t1).phi < 0.0) return true;
-    return false;
-  }
+  bool is_inside(const Vec3& x, const Vec3& v) const { return is_inside_any(obstacles, x + dt * v, t1); }
 };
 
 }  // namespace
@@ -113,10 +116,7 @@ void mark_inside(const model::ClothSystem& s, const obstacle::Obstacles& obstacl
                  double dt, const Vec3s& v, ContactMemory& memory) {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, x.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i) {
-      memory.is_inside[i] = 0;
-      if (s.is_pinned[i]) continue;
-      for (const auto& o : obstacles)
-        if (o->sample(x[i] + dt * v[i], t1).phi < 0.0) memory.is_inside[i] = 1;
+      memory.is_inside[i] = !s.is_pinned[i] && is_inside_any(obstacles, x[i] + dt * v[i], t1);
     }
   });
 }

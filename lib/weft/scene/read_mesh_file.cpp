@@ -7,21 +7,16 @@
 
 namespace weft::scene::detail {
 
+std::string resolve_asset(const Document& doc, const std::string& file) {
+  const std::filesystem::path written(file);
+  return written.is_absolute() ? file : (std::filesystem::path(doc.base_dir()) / written).lexically_normal().string();
+}
+
 TriangleMesh read_mesh_file(ObjectReader& mesh, std::string& source) {
   const Document& doc = mesh.document();
   const std::string pointer = mesh.pointer_of("file");
-  const std::string file = read_string(doc, mesh.require("file"), pointer);
-  const std::filesystem::path written(file);
-  const std::string resolved =
-      written.is_absolute() ? file : (std::filesystem::path(doc.base_dir()) / written).lexically_normal().string();
-  source = file;
-  try {
-    return import_mesh(resolved);
-  } catch (const IoError& e) {
-    throw IoError(doc.message_at_value(pointer, "cannot read mesh '" + file + "' (" + resolved + "): " + e.what()));
-  } catch (const InputError& e) {
-    throw InputError(doc.message_at_value(pointer, "mesh '" + file + "': " + e.what()));
-  }
+  source = read_string(doc, mesh.require("file"), pointer);
+  return load_asset(doc, source, pointer, pointer, "", [](const std::string& path) { return import_mesh(path); });
 }
 
 }  // namespace weft::scene::detail

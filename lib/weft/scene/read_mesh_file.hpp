@@ -3,6 +3,7 @@
 // errors located at the JSON value.
 #include <string>
 
+#include "weft/core/error.hpp"
 #include "weft/scene/json_reader.hpp"
 #include "weft/scene/triangle_mesh.hpp"
 
@@ -11,5 +12,25 @@ namespace weft::scene::detail {
 /// Reads `file` of the object `mesh`; `source` gets the path as written. IoError when the file cannot be read,
 /// InputError for bad content, both at the value's line:column.
 TriangleMesh read_mesh_file(ObjectReader& mesh, std::string& source);
+
+/// `file` as written in the scene, resolved against the scene's folder unless it is absolute.
+std::string resolve_asset(const Document& doc, const std::string& file);
+
+/// Returns `load(resolved path of file)`, with its errors located and naming the asset: an IoError as "cannot read
+/// mesh 'file' (resolved): why" at `io_pointer`, an InputError as "mesh 'file': why" at `input_pointer`, each after
+/// `prefix` (e.g. "frame 3: ").
+template <class Load>
+auto load_asset(const Document& doc, const std::string& file, const std::string& io_pointer,
+                const std::string& input_pointer, const std::string& prefix, Load&& load) {
+  const std::string resolved = resolve_asset(doc, file);
+  try {
+    return load(resolved);
+  } catch (const IoError& e) {
+    throw IoError(
+        doc.message_at_value(io_pointer, prefix + "cannot read mesh '" + file + "' (" + resolved + "): " + e.what()));
+  } catch (const InputError& e) {
+    throw InputError(doc.message_at_value(input_pointer, prefix + "mesh '" + file + "': " + e.what()));
+  }
+}
 
 }  // namespace weft::scene::detail

@@ -12,11 +12,6 @@
 namespace weft::scene::detail {
 namespace {
 
-std::string resolve(const Document& doc, const std::string& file) {
-  const std::filesystem::path written(file);
-  return written.is_absolute() ? file : (std::filesystem::path(doc.base_dir()) / written).lexically_normal().string();
-}
-
 void read_skinned(ObjectReader& mesh, Shape& shape) {
   const Document& doc = mesh.document();
   const std::string file_pointer = mesh.pointer_of("file");
@@ -30,15 +25,9 @@ void read_skinned(ObjectReader& mesh, Shape& shape) {
   choice.offset = a.number_or("offset", 0.0);
   choice.speed = a.number_or("speed", 1.0);
   a.finish();
-  const std::string resolved = resolve(doc, shape.file);
-  try {
-    shape.skin = std::make_shared<const character::SkinnedMesh>(character::SkinnedMesh::load(resolved, choice));
-  } catch (const IoError& e) {
-    throw IoError(
-        doc.message_at_value(file_pointer, "cannot read mesh '" + shape.file + "' (" + resolved + "): " + e.what()));
-  } catch (const InputError& e) {
-    throw InputError(doc.message_at_value(a.pointer(), "mesh '" + shape.file + "': " + e.what()));
-  }
+  shape.skin = load_asset(doc, shape.file, file_pointer, a.pointer(), "", [&](const std::string& path) {
+    return std::make_shared<const character::SkinnedMesh>(character::SkinnedMesh::load(path, choice));
+  });
   shape.vertices.clear();
   shape.skin->positions(0.0, shape.vertices);
   shape.triangles = shape.skin->triangles();
@@ -61,17 +50,8 @@ void read_sequence(ObjectReader& mesh, const Frames& frames, Shape& shape) {
              "expected a file pattern with one frame number field such as %04d or %d, got '" + shape.file + "'");
   for (int f = frames.start; f <= frames.end; ++f) {
     const std::string file = frame_file(shape.file, f);
-    const std::string resolved = resolve(doc, file);
-    TriangleMesh m;
-    try {
-      m = import_mesh(resolved);
-    } catch (const IoError& e) {
-      throw IoError(doc.message_at_value(
-          pointer, "frame " + std::to_string(f) + ": cannot read mesh '" + file + "' (" + resolved + "): " + e.what()));
-    } catch (const InputError& e) {
-      throw InputError(
-          doc.message_at_value(pointer, "frame " + std::to_string(f) + ": mesh '" + file + "': " + e.what()));
-    }
+    TriangleMesh m = load_asset(doc, file, pointer, pointer, "frame " + std::to_string(f) + ": ",
+                                [](const std::string& path) { return import_mesh(path); });
     if (f == frames.start) {
       shape.triangles = m.triangles;
     } else if (m.triangles != shape.triangles || m.positions.size() != shape.sequence.front().size()) {
