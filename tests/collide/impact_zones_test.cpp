@@ -84,15 +84,15 @@ TEST(ImpactZones, TheFailsafeStopsTwoSheetsPassingThroughEachOther) {
         t.push_back({a + 1, a + 3, a + 4});
       }
   }
-  const std::vector<Edge> e = unique_edges(t);
   const std::vector<double> m(x.size(), 1e-4);
   std::vector<int> all(x.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
   const Momenta before = momenta(x, v, m, all);
   Vec3s x1(x.size());
   for (size_t i = 0; i < x.size(); ++i) x1[i] = x[i] + 0.01 * v[i];
-  ASSERT_FALSE(step_collisions(x, x1, t, e, 0.0).vertex_face.empty());  // the setup does collide
-  const ZoneReport r = resolve_with_impact_zones(x, t, e, m, 0.01, 0.0, 10, v);
+  ASSERT_FALSE(step_collisions(x, x1, t, 0.0).vertex_face.empty());  // the setup does collide
+  PairCache cache(t, x, 0.01);
+  const ZoneReport r = resolve_with_impact_zones(cache, x, m, 0.01, 0.0, 10, v);
   EXPECT_TRUE(r.is_resolved);
   EXPECT_GE(r.iterations, 1);
   EXPECT_EQ(r.zones, 1);  // the two patches move as one

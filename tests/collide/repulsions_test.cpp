@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 namespace weft::collide {
 namespace {
 
@@ -11,6 +13,7 @@ struct TwoLayers {
   Vec3s x, v;
   Tris t;
   std::vector<double> m;
+  std::optional<PairCache> cache;
   TwoLayers(double gap, const Vec3& upper_velocity) {
     for (int layer = 0; layer < 2; ++layer) {
       const int base = static_cast<int>(x.size());
@@ -27,6 +30,12 @@ struct TwoLayers {
         }
     }
     m.assign(x.size(), 1e-4);
+    cache.emplace(t, x, 0.01);
+  }
+  RepulsionReport repel(const RepulsionSettings& settings, double dt) {
+    cache->cover(x, x, 0.5 * settings.thickness);
+    std::vector<char> changed(x.size(), 0);
+    return apply_repulsions(*cache, x, m, {}, settings, dt, v, changed);
   }
   Vec3 momentum() const {
     Vec3 p = Vec3::Zero();
@@ -38,8 +47,7 @@ struct TwoLayers {
 TEST(Repulsions, ApproachingLayersStopAndMomentumIsKept) {
   TwoLayers s(5e-4, Vec3(0, -0.2, 0));  // 0.5 mm apart, closing at 0.2 m/s; thickness 1 mm
   const Vec3 before = s.momentum();
-  const RepulsionReport r =
-      apply_repulsions(s.x, s.t, unique_edges(s.t), s.m, RepulsionSettings{1e-3, 100.0, 0.0}, 1e-3, s.v);
+  const RepulsionReport r = s.repel(RepulsionSettings{1e-3, 100.0, 0.0}, 1e-3);
   EXPECT_GT(r.vertex_face, 0);
   // Equal and opposite impulses: linear momentum to round-off of ~1e-5 kg m/s sums.
   EXPECT_LT((s.momentum() - before).norm(), 1e-18);
@@ -54,7 +62,7 @@ TEST(Repulsions, RestingLayersSeparateByAtMostATenthOfTheOverlapPerStep) {
   // At rest 0.5 mm apart (overlap 0.5 mm of the 1 mm thickness) with a stiff spring: the limit 0.1 d / dt holds.
   TwoLayers s(5e-4, Vec3::Zero());
   const double dt = 1e-3;
-  apply_repulsions(s.x, s.t, unique_edges(s.t), s.m, RepulsionSettings{1e-3, 1e6, 0.0}, dt, s.v);
+  s.repel(RepulsionSettings{1e-3, 1e6, 0.0}, dt);
   double fastest = 0.0;
   for (int i = 0; i < 32; ++i) fastest = std::max(fastest, std::abs(s.v[i].y()));
   EXPECT_GT(fastest, 0.0);
@@ -66,7 +74,7 @@ TEST(Repulsions, RestingLayersSeparateByAtMostATenthOfTheOverlapPerStep) {
 TEST(Repulsions, FrictionStopsSlidingBetweenPressedLayers) {
   // Pressed together at 1 m/s and sliding at 0.1 m/s with mu = 0.5: mu * 1 m/s exceeds the slide, so it sticks.
   TwoLayers s(5e-4, Vec3(0.1, -1.0, 0));
-  apply_repulsions(s.x, s.t, unique_edges(s.t), s.m, RepulsionSettings{1e-3, 0.0, 0.5}, 1e-3, s.v);
+  s.repel(RepulsionSettings{1e-3, 0.0, 0.5}, 1e-3);
   double upper = 0.0, lower = 0.0;
   for (int i = 0; i < 16; ++i) lower += s.v[i].x() / 16;
   for (int i = 16; i < 32; ++i) upper += s.v[i].x() / 16;
@@ -76,8 +84,7 @@ TEST(Repulsions, FrictionStopsSlidingBetweenPressedLayers) {
 TEST(Repulsions, FarLayersAreLeftAlone) {
   TwoLayers s(5e-3, Vec3(0, -0.2, 0));
   const Vec3s before = s.v;
-  const RepulsionReport r =
-      apply_repulsions(s.x, s.t, unique_edges(s.t), s.m, RepulsionSettings{1e-3, 100.0, 0.3}, 1e-3, s.v);
+  const RepulsionReport r = s.repel(RepulsionSettings{1e-3, 100.0, 0.3}, 1e-3);
   EXPECT_EQ(r.vertex_face + r.edge_edge, 0);
   EXPECT_EQ(s.v, before);
 }

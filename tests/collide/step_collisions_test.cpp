@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "ply.hpp"
+#include "weft/collide/ccd.hpp"
 
 namespace weft::collide {
 namespace {
@@ -44,7 +46,7 @@ TEST(StepCollisions, FindsEveryCollidingPairOfTheClothFunnelStep) {
   const long nv = long(a.vertices.size()), ne = long(edges.size());
 
   const auto start = std::chrono::steady_clock::now();
-  const StepCollisions found = step_collisions(a.vertices, b.vertices, a.triangles, edges, 0.0);
+  const StepCollisions found = step_collisions(a.vertices, b.vertices, a.triangles, 0.0);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("  [measured] candidates vf %lld ee %lld, found vf %zu ee %zu, %.3f s\n", found.vertex_face_candidates,
               found.edge_edge_candidates, found.vertex_face.size(), found.edge_edge.size(), seconds);
@@ -66,22 +68,81 @@ TEST(StepCollisions, FindsEveryCollidingPairOfTheClothFunnelStep) {
   }
 }
 
+// Every candidate through the CCD itself, without the motion bound that spares most of them.
+StepCollisions ccd_on_every_candidate(const Vec3s& x0, const Vec3s& x1, const Tris& t, double min_distance) {
+  MeshBvh bvh(t, x0);
+  bvh.refit(x0, x1, 0.5 * min_distance);
+  const std::vector<Edge>& e = bvh.edges();
+  StepCollisions out = bvh.pairs(
+      [&](int p, int f) {
+        return vertex_face_ccd({x0[p], x0[t[f][0]], x0[t[f][1]], x0[t[f][2]]},
+                               {x1[p], x1[t[f][0]], x1[t[f][1]], x1[t[f][2]]}, min_distance, nullptr);
+      },
+      [&](int i, int j) {
+        return edge_edge_ccd({x0[e[i][0]], x0[e[i][1]], x0[e[j][0]], x0[e[j][1]]},
+                             {x1[e[i][0]], x1[e[i][1]], x1[e[j][0]], x1[e[j][1]]}, min_distance, nullptr);
+      });
+  std::sort(out.vertex_face.begin(), out.vertex_face.end());
+  std::sort(out.edge_edge.begin(), out.edge_edge.end());
+  return out;
+}
+
+TEST(StepCollisions, TheMotionBoundDropsNothingTheCcdFinds) {
+  // Two stacked 12 x 12 layers 1 mm apart (parallel edges everywhere), jittered and closing at random speeds, and
+  // the funnel step when its data is there: the bounded search finds exactly what CCD on every candidate finds.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    Vec3s x0, x1;
+    Tris t;
+    for (int layer = 0; layer < 2; ++layer) {
+      const int base = int(x0.size());
+      for (int i = 0; i < 12; ++i)
+        for (int j = 0; j < 12; ++j) {
+          x0.push_back(Vec3(0.02 * i, 1e-3 * layer + 2e-4 * u(rng), 0.02 * j));
+          x1.push_back(x0.back() + Vec3(1e-3 * u(rng), -1.5e-3 * layer + 1e-3 * u(rng), 1e-3 * u(rng)));
+        }
+      for (int i = 0; i < 11; ++i)
+        for (int j = 0; j < 11; ++j) {
+          const int a = base + 12 * i + j;
+          t.push_back({a, a + 12, a + 1});
+          t.push_back({a + 1, a + 12, a + 13});
+        }
+    }
+    for (double d : {0.0, 5e-4}) {
+      const StepCollisions bounded = step_collisions(x0, x1, t, d), full = ccd_on_every_candidate(x0, x1, t, d);
+      ASSERT_GT(full.vertex_face.size() + full.edge_edge.size(), 10u);  // the layers do collide
+      EXPECT_EQ(bounded.vertex_face, full.vertex_face);
+      EXPECT_EQ(bounded.edge_edge, full.edge_edge);
+    }
+  }
+  if (!fs::exists(funnel())) GTEST_SKIP() << "validation data missing: " << funnel().string();
+  const test::PlyMesh a = test::read_binary_ply((funnel() / "frames" / "227.ply").string());
+  const test::PlyMesh b = test::read_binary_ply((funnel() / "frames" / "228.ply").string());
+  const StepCollisions bounded = step_collisions(a.vertices, b.vertices, a.triangles, 0.0);
+  const StepCollisions full = ccd_on_every_candidate(a.vertices, b.vertices, a.triangles, 0.0);
+  EXPECT_EQ(bounded.vertex_face, full.vertex_face);
+  EXPECT_EQ(bounded.edge_edge, full.edge_edge);
+}
+
 TEST(StepCollisions, UniqueEdgesAreSortedByMaxThenMinVertex) {
   const std::vector<Edge> e = unique_edges({{0, 1, 2}, {2, 1, 3}});
   const std::vector<Edge> expected = {{0, 1}, {0, 2}, {1, 2}, {1, 3}, {2, 3}};
   EXPECT_EQ(e, expected);
 }
 
-TEST(StepCollisions, AVertexThroughATriangleIsFoundAndNeighboursAreNot) {
-  // Triangle 0 in z = 0, a separate vertex falling through it; triangle 1 shares vertices with triangle 0.
-  const Vec3s x0 = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 0.5}, {1, 1, 0}};
+TEST(StepCollisions, ATriangleThroughATriangleIsFoundAndNeighboursAreNot) {
+  // Triangle 0 in z = 0; a small triangle (vertices 3, 5, 6) inside its footprint falls through it; triangle 1
+  // shares vertices with triangle 0 and lies away from the fall. (Every vertex is in a triangle: cloth meshes
+  // have no loose vertices, mesh_import rejects them.)
+  const Vec3s x0 = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 0.5}, {1, 1, 0}, {0.3, 0.2, 0.5}, {0.2, 0.3, 0.5}};
   Vec3s x1 = x0;
-  x1[3] = Vec3(0.2, 0.2, -0.5);
-  const Tris t = {{0, 1, 2}, {1, 4, 2}};
-  const StepCollisions s = step_collisions(x0, x1, t, unique_edges(t), 0.0);
-  ASSERT_EQ(s.vertex_face.size(), 1u);
-  EXPECT_EQ(s.vertex_face[0], std::make_pair(3, 0));
-  EXPECT_TRUE(s.edge_edge.empty());
+  for (int v : {3, 5, 6}) x1[v].z() = -0.5;
+  const Tris t = {{0, 1, 2}, {1, 4, 2}, {3, 5, 6}};
+  const StepCollisions s = step_collisions(x0, x1, t, 0.0);
+  const std::vector<std::pair<int, int>> expected = {{3, 0}, {5, 0}, {6, 0}};
+  EXPECT_EQ(s.vertex_face, expected);
+  EXPECT_TRUE(s.edge_edge.empty());  // the small triangle's edges stay inside triangle 0
 }
 
 }  // namespace

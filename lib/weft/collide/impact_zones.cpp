@@ -51,35 +51,57 @@ void make_rigid(const std::vector<int>& zone, const Vec3s& x, const std::vector<
   for (int i : zone) v[i] = v_cm + omega.cross(x[i] - x_cm);  // 3.17
 }
 
-ZoneReport resolve_with_impact_zones(const Vec3s& x, const Tris& triangles, const std::vector<Edge>& edges,
-                                     const std::vector<double>& mass, double dt, double min_distance,
-                                     int max_iterations, Vec3s& v) {
+ZoneReport resolve_with_impact_zones(PairCache& cache, const Vec3s& x, const std::vector<double>& mass, double dt,
+                                     double min_distance, int max_iterations, Vec3s& v,
+                                     const std::vector<char>* changed) {
   const int n = static_cast<int>(x.size());
+  const Tris& triangles = cache.bvh().triangles();
+  const std::vector<Edge>& edges = cache.bvh().edges();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  std::vector<char> in_zone(n, 0);
+  std::vector<char> in_zone(n, 0), dirty(n, 0);
+  std::vector<int> zone_of(n, -1);  // the zone's root, -1 outside zones; read by the parallel narrow phase
+  // A pair inside one zone moves by one affine map of positive determinant (v_cm + omega x r over dt), which keeps
+  // it apart if it was apart at the start: it needs no test, and a conservative CCD would flag it for ever when
+  // its primitives are closer than the CCD's tolerance.
+  const auto same_zone = [&](const std::array<int, 4>& q) {
+    return zone_of[q[0]] >= 0 && zone_of[q[1]] == zone_of[q[0]] && zone_of[q[2]] == zone_of[q[0]] &&
+           zone_of[q[3]] == zone_of[q[0]];
+  };
   ZoneReport report;
+  Vec3s x1(n);
   for (; report.iterations < max_iterations; ++report.iterations) {
-    Vec3s x1(n);
     for (int i = 0; i < n; ++i) x1[i] = x[i] + dt * v[i];
-    const StepCollisions c = step_collisions(x, x1, triangles, edges, min_distance);
+    for (int i = 0; i < n; ++i) zone_of[i] = in_zone[i] ? find(parent, i) : -1;
+    // The first round tests every pair (or those with a `changed` vertex); later ones only pairs with a vertex
+    // whose velocity the last round changed.
+    cache.cover(x, x1, 0.5 * min_distance);
+    const StepCollisions c =
+        cache.collisions(x, x1, min_distance, report.iterations == 0 ? changed : &dirty, same_zone);
     if (c.vertex_face.empty() && c.edge_edge.empty()) {
       report.is_resolved = true;
       break;
     }
+    std::vector<int> touched;
     const auto join = [&](std::initializer_list<int> vertices) {
       const int first = *vertices.begin();
       for (int u : vertices) {
         unite(parent, first, u);
         in_zone[u] = 1;
+        touched.push_back(u);
       }
     };
     for (const auto& [p, f] : c.vertex_face) join({p, triangles[f][0], triangles[f][1], triangles[f][2]});
     for (const auto& [a, b] : c.edge_edge) join({edges[a][0], edges[a][1], edges[b][0], edges[b][1]});
-    // Zones in order of their smallest vertex, each made rigid from the velocities as they are.
+    // The zones this round merged into, in order of their smallest vertex, each made rigid from the velocities as
+    // they are; the others are rigid already.
+    std::vector<char> is_touched_root(n, 0);
+    for (int u : touched) is_touched_root[find(parent, u)] = 1;
     std::vector<std::vector<int>> zones(n);
-    for (int i = 0; i < n; ++i)
-      if (in_zone[i]) zones[find(parent, i)].push_back(i);
+    for (int i = 0; i < n; ++i) {
+      dirty[i] = in_zone[i] && is_touched_root[find(parent, i)];
+      if (dirty[i]) zones[find(parent, i)].push_back(i);
+    }
     for (const std::vector<int>& zone : zones)
       if (!zone.empty()) make_rigid(zone, x, mass, v);
   }

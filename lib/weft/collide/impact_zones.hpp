@@ -4,7 +4,7 @@
 // momentum of their vertices (seed equations 3.13-3.17; the corrected angular velocity omega = I^-1 L).
 #include <vector>
 
-#include "weft/collide/step_collisions.hpp"
+#include "weft/collide/pair_cache.hpp"
 #include "weft/core/types.hpp"
 
 namespace weft::collide {
@@ -23,11 +23,12 @@ struct ZoneReport {
   int zone_vertices = 0;     ///< vertices in zones at the end
 };
 
-/// The failsafe loop: detect colliding pairs over the step (x, x + dt v), merge the vertices of each pair and any
-/// zones they touch, make every zone rigid, repeat until none collides or `max_iterations` rounds have run
-/// (is_resolved false: the caller rejects the step and halves dt).
-ZoneReport resolve_with_impact_zones(const Vec3s& x, const Tris& triangles, const std::vector<Edge>& edges,
-                                     const std::vector<double>& mass, double dt, double min_distance,
-                                     int max_iterations, Vec3s& v);
+/// The failsafe loop over the cache's mesh: detect colliding pairs over the step (x, x + dt v), merge the vertices
+/// of each pair and any zones they touch, make the zones that changed rigid, repeat until none collides or
+/// `max_iterations` rounds have run (is_resolved false: the caller rejects the step and halves dt). With `changed`
+/// (#V), the first round tests only pairs with a changed vertex: the caller found the others free of collisions.
+ZoneReport resolve_with_impact_zones(PairCache& cache, const Vec3s& x, const std::vector<double>& mass, double dt,
+                                     double min_distance, int max_iterations, Vec3s& v,
+                                     const std::vector<char>* changed = nullptr);
 
 }  // namespace weft::collide

@@ -5,7 +5,7 @@
 // each spread over the vertices by the barycentric weights of the closest points.
 #include <vector>
 
-#include "weft/collide/step_collisions.hpp"
+#include "weft/collide/pair_cache.hpp"
 #include "weft/core/types.hpp"
 
 namespace weft::collide {
@@ -21,12 +21,15 @@ struct RepulsionReport {
   int edge_edge = 0;    ///< edge-edge pairs repelled
 };
 
-/// Changes velocities v (m/s) of the mesh (`triangles`, `edges` at positions x, m) for every vertex-triangle and
-/// edge-edge pair that shares no vertex and is closer than settings.thickness. `mass` (kg) of 0 marks a pinned
-/// vertex (not moved). Pairs are handled one after another in a fixed order (deterministic); each impulse is equal
-/// and opposite over its pair, so linear momentum is kept.
-RepulsionReport apply_repulsions(const Vec3s& x, const Tris& triangles, const std::vector<Edge>& edges,
-                                 const std::vector<double>& mass, const RepulsionSettings& settings, double dt,
-                                 Vec3s& v);
+/// Changes velocities v (m/s) of the cache's mesh at positions x (m) for every vertex-triangle and edge-edge pair
+/// that shares no vertex and is closer than settings.thickness; the cache must cover x grown by half the thickness
+/// (PairCache::cover). `mass` (kg) of 0 marks a pinned vertex (not moved). A vertex with a nonzero `held` normal
+/// (#V or empty; the outward normal of an obstacle it touches) takes impulses that push it out along that normal,
+/// and is immovable for those that would push it in. Pairs are handled one after another in a fixed order
+/// (deterministic); each impulse is equal and opposite over its pair, so linear momentum is kept. Vertices whose
+/// velocity changed are marked in `changed` (#V).
+RepulsionReport apply_repulsions(const PairCache& cache, const Vec3s& x, const std::vector<double>& mass,
+                                 const Vec3s& held, const RepulsionSettings& settings, double dt, Vec3s& v,
+                                 std::vector<char>& changed);
 
 }  // namespace weft::collide

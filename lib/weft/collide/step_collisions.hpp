@@ -1,31 +1,30 @@
 #pragma once
-// Every vertex-face and edge-edge pair of a triangle mesh that may touch during a step: the broad phase (a BVH of
-// boxes swept over the step, Bridson, Fedkiw, Anderson 2002, Sec. 5) and the conservative narrow phase (ccd.hpp).
-#include <array>
-#include <utility>
+// Every vertex-face and edge-edge pair of a triangle mesh that may touch during a step: the broad phase (a
+// hierarchy of boxes swept over the step, mesh_bvh.hpp) and the conservative narrow phase (ccd.hpp).
 #include <vector>
 
+#include "weft/collide/mesh_bvh.hpp"
 #include "weft/core/types.hpp"
 
 namespace weft::collide {
 
-using Edge = std::array<int, 2>;
+/// Colliding pairs, each list sorted, and the candidates the broad phase passed to the narrow phase.
+using StepCollisions = FeaturePairs;
 
-/// The unique edges of `triangles`, each as (min vertex, max vertex), sorted by (max vertex, min vertex): the order
-/// the Scalable-CCD dataset numbers them in (../shared/validation/ccd/README.md), kept so its ids can be checked.
-std::vector<Edge> unique_edges(const Tris& triangles);
+/// Whether vertex p may come within `min_distance` (m) of triangle t while every vertex moves linearly from x0 to
+/// x1 (m). Conservative: never false when it does (ccd.hpp). A pair whose distance at the start exceeds what the
+/// motion can close is answered without the CCD.
+bool vertex_face_meets(const Vec3s& x0, const Vec3s& x1, int p, const Tri& t, double min_distance);
+/// The same for edges a and b.
+bool edge_edge_meets(const Vec3s& x0, const Vec3s& x1, const Edge& a, const Edge& b, double min_distance);
 
-struct StepCollisions {
-  std::vector<std::pair<int, int>> vertex_face;  ///< (vertex, triangle) pairs that may touch, sorted
-  std::vector<std::pair<int, int>> edge_edge;    ///< (edge, edge) index pairs, first < second, sorted
-  long long vertex_face_candidates = 0;          ///< pairs the broad phase passed to the narrow phase
-  long long edge_edge_candidates = 0;
-};
+/// Pairs of bvh's mesh, over positions x0 at the step's start and x1 at its end (m), that come within
+/// `min_distance` (m) of each other during the step under linear motion; primitives that share a vertex are left
+/// out. Conservative: no pair that touches is missed. Deterministic at any thread count. The tree is refit to the
+/// step.
+StepCollisions step_collisions(MeshBvh& bvh, const Vec3s& x0, const Vec3s& x1, double min_distance);
 
-/// Pairs of the mesh (`triangles`, `edges` over positions x0 at the step's start and x1 at its end, m) that come
-/// within `min_distance` (m) of each other during the step under linear motion; primitives that share a vertex are
-/// left out. Conservative: no pair that touches is missed (ccd.hpp). Deterministic at any thread count.
-StepCollisions step_collisions(const Vec3s& x0, const Vec3s& x1, const Tris& triangles, const std::vector<Edge>& edges,
-                               double min_distance);
+/// The same over a tree built for this one step (tests, `weft ccd`).
+StepCollisions step_collisions(const Vec3s& x0, const Vec3s& x1, const Tris& triangles, double min_distance);
 
 }  // namespace weft::collide

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "weft/collide/collision_impulses.hpp"
 #include "weft/collide/impact_zones.hpp"
 #include "weft/collide/intersection_audit.hpp"
 #include "weft/collide/repulsions.hpp"
@@ -9,7 +10,7 @@
 namespace weft::sim {
 
 SelfContact::SelfContact(const model::ClothSystem& system)
-    : system_(system), edges_(collide::unique_edges(system.triangles)) {
+    : system_(system), cache_(system.triangles, system.rest, kMarginEdges * system.shortest_edge) {
   mass_.resize(system.vertex_count);
   double friction_sum = 0.0;
   for (int i = 0; i < system.vertex_count; ++i) {
@@ -21,16 +22,48 @@ SelfContact::SelfContact(const model::ClothSystem& system)
   for (const model::TriangleRest& t : system.tri_rest) stiffness_ = std::max(stiffness_, t.k_stretch);
 }
 
-bool SelfContact::respond(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v, std::string& why) const {
+void SelfContact::repel(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v) {
+  const int n = system_.vertex_count;
+  Vec3s x1(n);
+  for (int i = 0; i < n; ++i) x1[i] = x[i] + dt * v[i];
+  cache_.cover(x, x1, 0.5 * thickness_);
+  std::vector<char> changed(n, 0);
+  collide::apply_repulsions(cache_, x, mass_, held, {thickness_, stiffness_, friction_}, dt, v, changed);
+}
+
+bool SelfContact::resolve(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v, Vec3s& pressed, std::string& why,
+                          const std::vector<char>* dirty) {
+  const int n = system_.vertex_count;
+  Vec3s x1(n);
+  const auto end_of_step = [&] {
+    for (int i = 0; i < n; ++i) x1[i] = x[i] + dt * v[i];
+  };
+  // One impulse per colliding pair for a few rounds (Sec. 7.3); each round after the first tests only the pairs
+  // whose velocities the last one changed.
+  std::vector<char> changed = dirty ? *dirty : std::vector<char>(n, 0);
+  bool is_first = dirty == nullptr;
+  for (int round = 0; round < kImpulseRounds; ++round, is_first = false) {
+    end_of_step();
+    cache_.cover(x, x1, 0.0);
+    const collide::StepCollisions c = cache_.collisions(x, x1, 0.0, is_first ? nullptr : &changed);
+    if (c.vertex_face.empty() && c.edge_edge.empty()) return true;
+    // The next round tests the pairs of every vertex found here, whether or not it got an impulse.
+    changed.assign(n, 0);
+    const Tris& tris = system_.triangles;
+    const std::vector<collide::Edge>& edges = cache_.bvh().edges();
+    for (const auto& [p, f] : c.vertex_face)
+      changed[p] = changed[tris[f][0]] = changed[tris[f][1]] = changed[tris[f][2]] = 1;
+    for (const auto& [a, b] : c.edge_edge)
+      changed[edges[a][0]] = changed[edges[a][1]] = changed[edges[b][0]] = changed[edges[b][1]] = 1;
+    collide::apply_collision_impulses(cache_.bvh(), c, x, mass_, held, {0.1 * thickness_, friction_}, dt, v, changed,
+                                      pressed);
+  }
+  // The failsafe: rigid impact zones (Sec. 7.4). A pinned or held vertex enters a zone with overwhelming mass, so
+  // the zone follows its motion.
   std::vector<double> mass = mass_;
-  for (size_t i = 0; i < held.size(); ++i)
-    if (held[i] != Vec3::Zero()) mass[i] = 0.0;
-  collide::apply_repulsions(x, system_.triangles, edges_, mass, {thickness_, stiffness_, friction_}, dt, v);
-  // A pinned or held vertex enters a zone as a vertex of overwhelming mass, so the zone follows its motion.
-  for (double& m : mass)
-    if (m <= 0.0) m = 1e30;
-  const collide::ZoneReport z =
-      collide::resolve_with_impact_zones(x, system_.triangles, edges_, mass, dt, 0.0, kZoneRounds, v);
+  for (size_t i = 0; i < mass.size(); ++i)
+    if (mass[i] <= 0.0 || (!held.empty() && held[i] != Vec3::Zero())) mass[i] = 1e30;
+  const collide::ZoneReport z = collide::resolve_with_impact_zones(cache_, x, mass, dt, 0.0, kZoneRounds, v, &changed);
   if (z.is_resolved) return true;
   why = "cloth-cloth collisions left after " + std::to_string(z.iterations) + " rounds of impact zones (" +
         std::to_string(z.zone_vertices) + " vertices in " + std::to_string(z.zones) + " zones)";

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "weft/collide/step_collisions.hpp"
+#include "weft/collide/pair_cache.hpp"
 #include "weft/model/cloth_system.hpp"
 
 namespace weft::sim {
@@ -15,22 +15,34 @@ class SelfContact {
   /// largest cloth thickness, its spring the largest stretch stiffness, its friction the mean of the cloths'.
   explicit SelfContact(const model::ClothSystem& system);
 
-  /// Changes the mid-step velocities v so that x + dt v has no cloth-cloth collision during the step. False, with a
-  /// reason, when the impact zones reach their cap (the step is then rejected and dt halved).
-  /// Vertices with a nonzero `held` normal (in contact with an obstacle this step, #V or empty) are treated like
-  /// pinned ones: immovable for repulsions, of overwhelming mass in a zone, so cloth-cloth contact does not push
-  /// them back into the obstacle.
-  bool respond(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v, std::string& why) const;
+  /// Proximity repulsions (Bridson et al. 2002, Sec. 7.2) on the mid-step velocities v for the pairs closer than
+  /// the thickness at x. Vertices with a nonzero `held` normal (in contact with an obstacle this step, #V or
+  /// empty) may be repelled out of the obstacle but not into it.
+  void repel(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v);
+
+  /// Changes v so that x + dt v has no cloth-cloth collision during the step: impulses per pair, then rigid impact
+  /// zones. False, with a reason, when the zones reach their cap (the step is then rejected and dt halved). Held
+  /// vertices as for repel(), and of overwhelming mass in a zone, so cloth-cloth contact does not push them back
+  /// into the obstacle. A vertex pushed by a collision impulse gets that direction in `pressed` (#V) unless it
+  /// has one. With `dirty` (#V), only pairs with a dirty vertex are tested: the caller knows the others free of
+  /// collisions (an earlier call, after which only the dirty vertices changed velocity).
+  bool resolve(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v, Vec3s& pressed, std::string& why,
+               const std::vector<char>* dirty = nullptr);
 
   /// Intersecting triangle pairs at x (the exact audit), for the frame's quality check.
   int intersections(const Vec3s& x) const;
 
   /// Rounds of detection and merging before a step is given up (Bridson et al. iterate until none is left).
   static constexpr int kZoneRounds = 20;
+  /// Rounds of one impulse per colliding pair before the zones take over (Bridson et al. use a few).
+  static constexpr int kImpulseRounds = 3;
+  /// How far a vertex may move, in shortest edges and relative to the cloth's mean motion, before the candidate
+  /// pairs are searched again (pair_cache.hpp).
+  static constexpr double kMarginEdges = 0.25;
 
  private:
   const model::ClothSystem& system_;
-  std::vector<collide::Edge> edges_;
+  collide::PairCache cache_;  ///< the hierarchy, built once over the rest shape, and its candidate pairs
   std::vector<double> mass_;  ///< 0 for pinned vertices
   double thickness_ = 0.0, stiffness_ = 0.0, friction_ = 0.0;
 };

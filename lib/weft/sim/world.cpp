@@ -14,6 +14,8 @@ namespace {
 
 // Contact and strain limiting alternate at most this often per step; 4 settles a drape over a sphere.
 constexpr int kRespondRounds = 4;
+// Cloth-cloth collisions and strain limiting alternate at most this often.
+constexpr int kSelfRounds = 6;
 
 bool is_finite(const Vec3s& a) {
   for (const Vec3& p : a)
@@ -156,11 +158,8 @@ StepReport World::step(double t1, bool is_strict) {
   const integrate::SolveReport first = half_step(dt, state_.v, pin_half, v_half);
   // Respond: obstacle contact with interface forecasting, alternated with strain limiting (step 2).
   const int unresolved = respond_and_limit(t1, dt, v_half, is_strict);
-  // Cloth-cloth contact last, as Bridson et al. 2002 order it: repulsions, then impact zones until none is left.
-  std::string self_contact_failure;
-  if (self_contact_ && !self_contact_->respond(state_.x, dt, contact_memory_.normal, v_half, self_contact_failure) &&
-      self_contact_failure.empty())
-    self_contact_failure = "cloth-cloth collisions left";
+  // Cloth-cloth contact last, as Bridson et al. 2002 order it: repulsions, then collisions until none is left.
+  const std::string self_contact_failure = self_contact_ ? respond_to_self(dt, v_half) : std::string();
   // Advance positions; the contact's position correction is not kept as velocity (step 3).
   advance(t1, dt, v_half);
   // Correct: elastic forces at x_{n+1}, membrane damping implicit again (step 4).
@@ -206,6 +205,29 @@ int World::respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict) {
     response::mark_inside(system_, obstacles_, state_.x, t1, dt, v, contact_memory_);
   }
   return response::unresolved_contacts(contact_memory_);
+}
+
+std::string World::respond_to_self(double dt, Vec3s& v) {
+  self_contact_->repel(state_.x, dt, contact_memory_.normal, v);
+  // Collision impulses move a few vertices against their neighbours, so strain limiting and collision resolution
+  // alternate. Strain limiting leaves alone the direction a vertex was pushed along, by an obstacle or by the
+  // other layer, as it does for obstacle contact alone; collisions get the last word, and a strain they leave over
+  // the limit rejects the step.
+  Vec3s pressed = contact_memory_.normal;
+  if (pressed.empty()) pressed.assign(system_.vertex_count, Vec3::Zero());
+  std::string why;
+  std::vector<char> touched;  // what the last strain pass moved; only its pairs can collide anew
+  for (int round = 0; round < kSelfRounds; ++round) {
+    if (!self_contact_->resolve(state_.x, dt, contact_memory_.normal, v, pressed, why, round == 0 ? nullptr : &touched))
+      return why.empty() ? "cloth-cloth collisions left" : why;
+    if (round + 1 == kSelfRounds) break;
+    touched.assign(system_.vertex_count, 0);
+    const integrate::StrainReport strain =
+        integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, pressed,
+                                touched, v, contact_memory_.push);
+    if (strain.corrected_edges == 0) break;
+  }
+  return {};
 }
 
 void World::advance(double t1, double dt, Vec3s& v) {

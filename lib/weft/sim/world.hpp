@@ -79,6 +79,8 @@ class World {
   integrate::SolveReport half_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out);
   int respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict);  // returns the vertices left inside
   void advance(double t1, double dt, Vec3s& v);
+  /// Cloth-cloth contact on the mid-step velocities; the failure's reason, empty when resolved.
+  std::string respond_to_self(double dt, Vec3s& v);
   StepReport judge(const integrate::SolveReport& first, const integrate::SolveReport& second, int unresolved,
                    bool is_strict, const std::string& self_contact_failure) const;
 

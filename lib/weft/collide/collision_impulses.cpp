@@ -1,0 +1,108 @@
+#include "weft/collide/collision_impulses.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "weft/collide/ccd.hpp"
+#include "weft/core/closest_point.hpp"
+
+namespace weft::collide {
+namespace {
+
+// A colliding pair at its time of impact: weights alpha (summing to 0) and the unit normal from the second
+// primitive to the first, oriented by the side the first was on at the start; gap0 is the start's signed gap
+// along it.
+struct Contact {
+  std::array<int, 4> vertex;
+  std::array<double, 4> alpha;
+  Vec3 normal;
+  double gap0 = 0.0;
+};
+
+// The pair's contact, or false when it no longer collides or has no usable normal (left to the zones).
+bool contact_at_impact(const Vec3s& x, const Vec3s& v, double dt, const std::array<int, 4>& q, bool is_vertex_face,
+                       Contact& c) {
+  std::array<Vec3, 4> a, b;
+  for (int k = 0; k < 4; ++k) {
+    a[k] = x[q[k]];
+    b[k] = x[q[k]] + dt * v[q[k]];
+  }
+  // The normal needs the time of impact only roughly: a few hundred boxes give a lower bound close to it.
+  CcdSettings rough;
+  rough.max_toi_boxes = 256;
+  double toi = 0.0;
+  if (!(is_vertex_face ? vertex_face_ccd(a, b, 0.0, &toi, rough) : edge_edge_ccd(a, b, 0.0, &toi, rough))) return false;
+  std::array<Vec3, 4> at;
+  for (int k = 0; k < 4; ++k) at[k] = a[k] + toi * (b[k] - a[k]);
+  Vec3 n;
+  if (is_vertex_face) {
+    const TrianglePoint p = closest_point_on_triangle(at[0], at[1], at[2], at[3]);
+    c.alpha = {1.0, -p.barycentric[0], -p.barycentric[1], -p.barycentric[2]};
+    n = (at[2] - at[1]).cross(at[3] - at[1]);
+  } else {
+    const SegmentPoints s = closest_points_on_segments(at[0], at[1], at[2], at[3]);
+    c.alpha = {1.0 - s.s, s.s, -(1.0 - s.u), -s.u};
+    n = (at[1] - at[0]).cross(at[3] - at[2]);
+    if (n.norm() <= 1e-12 * (at[1] - at[0]).norm() * (at[3] - at[2]).norm()) {  // parallel: the gap's direction
+      n = Vec3::Zero();
+      for (int k = 0; k < 4; ++k) n += c.alpha[k] * a[k];
+    }
+  }
+  if (!(n.norm() > 0.0)) return false;
+  n.normalize();
+  Vec3 gap = Vec3::Zero(), rel = Vec3::Zero();
+  for (int k = 0; k < 4; ++k) {
+    gap += c.alpha[k] * a[k];
+    rel += c.alpha[k] * v[q[k]];
+  }
+  // The first primitive was on the side the start's gap says; at zero gap, the side it came from.
+  const double side = gap.dot(n) != 0.0 ? gap.dot(n) : -rel.dot(n);
+  c.normal = side >= 0.0 ? n : Vec3(-n);
+  c.gap0 = gap.dot(c.normal);
+  c.vertex = q;
+  return true;
+}
+
+}  // namespace
+
+int apply_collision_impulses(const MeshBvh& bvh, const StepCollisions& found, const Vec3s& x,
+                             const std::vector<double>& mass, const Vec3s& held, const ImpulseSettings& settings,
+                             double dt, Vec3s& v, std::vector<char>& changed, Vec3s& pressed) {
+  const Tris& triangles = bvh.triangles();
+  const std::vector<Edge>& edges = bvh.edges();
+  int applied = 0;
+  const auto resolve = [&](const std::array<int, 4>& q, bool is_vertex_face) {
+    Contact c;
+    if (!contact_at_impact(x, v, dt, q, is_vertex_face, c)) return;
+    Vec3 rel = Vec3::Zero();
+    double weight = 0.0;
+    std::array<double, 4> inv_mass{};
+    for (int k = 0; k < 4; ++k) {
+      inv_mass[k] = mass[q[k]] > 0.0 ? 1.0 / mass[q[k]] : 0.0;
+      if (!held.empty() && (c.alpha[k] * c.normal).dot(held[q[k]]) < 0.0) inv_mass[k] = 0.0;
+      rel += c.alpha[k] * v[q[k]];
+      weight += c.alpha[k] * c.alpha[k] * inv_mass[k];
+    }
+    const double rel_n = rel.dot(c.normal);
+    // The normal velocity that ends the step at the separation, to first order in the motion.
+    const double wanted = (settings.separation - c.gap0) / dt;
+    if (weight <= 0.0 || rel_n >= wanted) return;
+    const double push = wanted - rel_n;
+    const Vec3 rel_t = rel - rel_n * c.normal;
+    const double t_norm = rel_t.norm();
+    const double keep = t_norm > 0.0 ? std::max(1.0 - settings.friction * push / t_norm, 0.0) : 1.0;
+    const Vec3 change = push * c.normal - (1.0 - keep) * rel_t;  // of the relative velocity
+    for (int k = 0; k < 4; ++k) {
+      if (inv_mass[k] == 0.0 || c.alpha[k] == 0.0) continue;
+      v[q[k]] += (c.alpha[k] * inv_mass[k] / weight) * change;
+      changed[q[k]] = 1;
+      if (pressed[q[k]] == Vec3::Zero()) pressed[q[k]] = c.alpha[k] > 0.0 ? c.normal : Vec3(-c.normal);
+    }
+    ++applied;
+  };
+  for (const auto& [p, f] : found.vertex_face) resolve({p, triangles[f][0], triangles[f][1], triangles[f][2]}, true);
+  for (const auto& [i, j] : found.edge_edge) resolve({edges[i][0], edges[i][1], edges[j][0], edges[j][1]}, false);
+  return applied;
+}
+
+}  // namespace weft::collide

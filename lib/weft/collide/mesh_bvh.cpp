@@ -1,0 +1,265 @@
+#include "weft/collide/mesh_bvh.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace weft::collide {
+namespace {
+
+bool shares_vertex(const Edge& a, const Edge& b) {
+  return a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1];
+}
+
+bool has_vertex(const Tri& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
+
+}  // namespace
+
+std::vector<Edge> unique_edges(const Tris& triangles) {
+  std::vector<Edge> edges;
+  edges.reserve(3 * triangles.size());
+  for (const Tri& t : triangles)
+    for (int k = 0; k < 3; ++k) edges.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& a, const Edge& b) { return a[1] != b[1] ? a[1] < b[1] : a[0] < b[0]; });
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+MeshBvh::MeshBvh(Tris triangles, const Vec3s& x) : triangles_(std::move(triangles)), edges_(unique_edges(triangles_)) {
+  const int n = static_cast<int>(triangles_.size());
+  std::vector<Vec3> centroids(n);
+  for (int f = 0; f < n; ++f) centroids[f] = (x[triangles_[f][0]] + x[triangles_[f][1]] + x[triangles_[f][2]]) / 3.0;
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0);
+  nodes_.reserve(2 * (n / kLeafSize + 1));
+  if (n > 0) build(0, n, centroids);
+  // Per-triangle data is kept in tree order (slots), so a leaf's triangles sit side by side in memory.
+  slot_triangles_.resize(n);
+  for (int k = 0; k < n; ++k) slot_triangles_[k] = triangles_[order_[k]];
+  // Ownership: the first triangle (in slot order) that holds a vertex or an edge owns it.
+  std::vector<char> vertex_taken(x.size(), 0), edge_taken(edges_.size(), 0);
+  owned_vertices_.assign(n, {-1, -1, -1});
+  owned_edges_.assign(n, {-1, -1, -1});
+  const auto edge_index = [&](int a, int b) {
+    const Edge e{std::min(a, b), std::max(a, b)};
+    const auto it = std::lower_bound(edges_.begin(), edges_.end(), e, [](const Edge& p, const Edge& q) {
+      return p[1] != q[1] ? p[1] < q[1] : p[0] < q[0];
+    });
+    return static_cast<int>(it - edges_.begin());
+  };
+  for (int k = 0; k < n; ++k) {
+    const Tri& t = slot_triangles_[k];
+    for (int c = 0; c < 3; ++c) {
+      if (!vertex_taken[t[c]]) owned_vertices_[k][c] = t[c];
+      vertex_taken[t[c]] = 1;
+      const int e = edge_index(t[c], t[(c + 1) % 3]);
+      if (!edge_taken[e]) owned_edges_[k][c] = e;
+      edge_taken[e] = 1;
+    }
+  }
+  vertex_box_.resize(x.size());
+  edge_box_.resize(edges_.size());
+  triangle_box_.resize(n);
+  refit(x, 0.0);
+}
+
+int MeshBvh::build(int first, int count, const std::vector<Vec3>& centroids) {
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  if (count <= kLeafSize) {
+    nodes_[index].first = first;
+    nodes_[index].count = count;
+    return index;
+  }
+  Box3 spread;
+  for (int k = first; k < first + count; ++k) spread.extend(centroids[order_[k]]);
+  // Median split along the widest spread of centroids; ties broken by index, so the tree is deterministic.
+  int axis = 0;
+  spread.sizes().maxCoeff(&axis);
+  const int half = count / 2;
+  std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
+                   [&](int a, int b) {
+                     return centroids[a][axis] != centroids[b][axis] ? centroids[a][axis] < centroids[b][axis] : a < b;
+                   });
+  const int left = build(first, half, centroids);
+  const int right = build(first + half, count - half, centroids);
+  nodes_[index].left = left;
+  nodes_[index].right = right;
+  return index;
+}
+
+void MeshBvh::refit(const Vec3s& x, double pad) {
+  for (size_t v = 0; v < x.size(); ++v) vertex_box_[v] = Box3(x[v].array() - pad, x[v].array() + pad);
+  refit_nodes();
+}
+
+void MeshBvh::refit(const Vec3s& x0, const Vec3s& x1, double pad) {
+  for (size_t v = 0; v < x0.size(); ++v)
+    vertex_box_[v] = Box3(x0[v].cwiseMin(x1[v]).array() - pad, x0[v].cwiseMax(x1[v]).array() + pad);
+  refit_nodes();
+}
+
+void MeshBvh::refit(std::vector<Box3> vertex_boxes) {
+  vertex_box_ = std::move(vertex_boxes);
+  refit_nodes();
+}
+
+void MeshBvh::refit_nodes() {
+  for (size_t e = 0; e < edges_.size(); ++e) edge_box_[e] = vertex_box_[edges_[e][0]].merged(vertex_box_[edges_[e][1]]);
+  for (size_t f = 0; f < slot_triangles_.size(); ++f) {
+    const Tri& t = slot_triangles_[f];
+    triangle_box_[f] = vertex_box_[t[0]].merged(vertex_box_[t[1]]).merged(vertex_box_[t[2]]);
+  }
+  for (int i = static_cast<int>(nodes_.size()) - 1; i >= 0; --i) {  // children first (pre-order)
+    Node& n = nodes_[i];
+    if (n.left >= 0) {
+      n.box = nodes_[n.left].box.merged(nodes_[n.right].box);
+      continue;
+    }
+    n.box = Box3();
+    for (int k = n.first; k < n.first + n.count; ++k) n.box.extend(triangle_box_[k]);
+  }
+}
+
+// One task's traversal: node pairs, then triangle pairs, then the features each triangle owns. Triangles are
+// named by slot (position in tree order); the result names them by index.
+struct MeshBvh::Visit {
+  const MeshBvh& bvh;
+  const PairTest& vertex_face;
+  const PairTest& edge_edge;
+  const std::vector<char>* vertex_dirty;  // null: every pair; else only pairs with a dirty vertex
+  const std::vector<char>& slot_dirty;    // per slot and per node: holds a dirty vertex
+  const std::vector<char>& node_dirty;
+  FeaturePairs out;
+
+  bool is_dirty(std::initializer_list<int> vertices) const {
+    if (!vertex_dirty) return true;
+    for (int v : vertices)
+      if ((*vertex_dirty)[v]) return true;
+    return false;
+  }
+
+  void vertex_against(int p, int f) {
+    if (p < 0 || has_vertex(bvh.slot_triangles_[f], p) || !bvh.vertex_box_[p].intersects(bvh.triangle_box_[f])) return;
+    const Tri& t = bvh.slot_triangles_[f];
+    if (!is_dirty({p, t[0], t[1], t[2]})) return;
+    ++out.vertex_face_candidates;
+    if (vertex_face(p, bvh.order_[f])) out.vertex_face.emplace_back(p, bvh.order_[f]);
+  }
+
+  void triangles(int f, int g) {
+    if (vertex_dirty && !slot_dirty[f] && !slot_dirty[g]) return;
+    if (!bvh.triangle_box_[f].intersects(bvh.triangle_box_[g])) return;
+    for (int p : bvh.owned_vertices_[f]) vertex_against(p, g);
+    for (int p : bvh.owned_vertices_[g]) vertex_against(p, f);
+    // Only edges whose boxes reach the other triangle can meet its edges.
+    int near_f[3], near_g[3], nf = 0, ng = 0;
+    for (int a : bvh.owned_edges_[f])
+      if (a >= 0 && bvh.edge_box_[a].intersects(bvh.triangle_box_[g])) near_f[nf++] = a;
+    if (nf == 0) return;
+    for (int b : bvh.owned_edges_[g])
+      if (b >= 0 && bvh.edge_box_[b].intersects(bvh.triangle_box_[f])) near_g[ng++] = b;
+    for (int ia = 0; ia < nf; ++ia) {
+      const int a = near_f[ia];
+      const Edge& ea = bvh.edges_[a];
+      for (int ib = 0; ib < ng; ++ib) {
+        const int b = near_g[ib];
+        const Edge& eb = bvh.edges_[b];
+        if (shares_vertex(ea, eb) || !bvh.edge_box_[a].intersects(bvh.edge_box_[b])) continue;
+        if (!is_dirty({ea[0], ea[1], eb[0], eb[1]})) continue;
+        ++out.edge_edge_candidates;
+        if (edge_edge(std::min(a, b), std::max(a, b))) out.edge_edge.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+  }
+
+  void between(int a, int b) {
+    const Node &na = bvh.nodes_[a], &nb = bvh.nodes_[b];
+    if ((vertex_dirty && !node_dirty[a] && !node_dirty[b]) || !na.box.intersects(nb.box)) return;
+    if (na.left < 0 && nb.left < 0) {
+      for (int i = na.first; i < na.first + na.count; ++i)
+        for (int j = nb.first; j < nb.first + nb.count; ++j) triangles(i, j);
+      return;
+    }
+    // Descend into the larger box (a leaf never splits).
+    if (nb.left < 0 || (na.left >= 0 && na.box.volume() >= nb.box.volume())) {
+      between(na.left, b);
+      between(na.right, b);
+    } else {
+      between(a, nb.left);
+      between(a, nb.right);
+    }
+  }
+
+  void within(int node) {
+    const Node& n = bvh.nodes_[node];
+    if (vertex_dirty && !node_dirty[node]) return;
+    if (n.left < 0) {
+      for (int i = n.first; i < n.first + n.count; ++i)
+        for (int j = i + 1; j < n.first + n.count; ++j) triangles(i, j);
+      return;
+    }
+    within(n.left);
+    within(n.right);
+    between(n.left, n.right);
+  }
+};
+
+FeaturePairs MeshBvh::pairs(const PairTest& vertex_face, const PairTest& edge_edge,
+                            const std::vector<char>* dirty) const {
+  if (nodes_.empty()) return {};
+  std::vector<char> slot_dirty, node_dirty;
+  if (dirty) {
+    slot_dirty.resize(slot_triangles_.size());
+    for (size_t k = 0; k < slot_triangles_.size(); ++k) {
+      const Tri& t = slot_triangles_[k];
+      slot_dirty[k] = (*dirty)[t[0]] || (*dirty)[t[1]] || (*dirty)[t[2]];
+    }
+    node_dirty.resize(nodes_.size());
+    for (int i = static_cast<int>(nodes_.size()) - 1; i >= 0; --i) {
+      const Node& n = nodes_[i];
+      if (n.left >= 0) {
+        node_dirty[i] = node_dirty[n.left] || node_dirty[n.right];
+        continue;
+      }
+      for (int k = n.first; k < n.first + n.count; ++k) node_dirty[i] = node_dirty[i] || slot_dirty[k];
+    }
+  }
+  // Independent tasks a few levels down: (a, b) for the pairs between two subtrees, (a, a) for those within one.
+  std::vector<std::pair<int, int>> tasks;
+  std::vector<int> frontier = {0};
+  for (int level = 0; level < 6; ++level) {
+    std::vector<int> next;
+    for (int node : frontier) {
+      const Node& n = nodes_[node];
+      if (n.left < 0) {
+        tasks.emplace_back(node, node);
+        continue;
+      }
+      tasks.emplace_back(n.left, n.right);
+      next.push_back(n.left);
+      next.push_back(n.right);
+    }
+    frontier = std::move(next);
+  }
+  for (int node : frontier) tasks.emplace_back(node, node);
+  std::vector<Visit> visits(tasks.size(), Visit{*this, vertex_face, edge_edge, dirty, slot_dirty, node_dirty, {}});
+  tbb::parallel_for(size_t(0), tasks.size(), [&](size_t t) {
+    if (tasks[t].first == tasks[t].second)
+      visits[t].within(tasks[t].first);
+    else
+      visits[t].between(tasks[t].first, tasks[t].second);
+  });
+  FeaturePairs all;
+  for (const Visit& v : visits) {
+    all.vertex_face.insert(all.vertex_face.end(), v.out.vertex_face.begin(), v.out.vertex_face.end());
+    all.edge_edge.insert(all.edge_edge.end(), v.out.edge_edge.begin(), v.out.edge_edge.end());
+    all.vertex_face_candidates += v.out.vertex_face_candidates;
+    all.edge_edge_candidates += v.out.edge_edge_candidates;
+  }
+  return all;
+}
+
+}  // namespace weft::collide

@@ -1,0 +1,148 @@
+// The refit hierarchy's feature pairs equal the all-pairs box test exactly: none missed, none twice, for point and
+// swept boxes and after the mesh has moved far from the shape the tree was built on; the pair cache holds every
+// pair a step needs while searching only now and then.
+#include "weft/collide/mesh_bvh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "weft/collide/pair_cache.hpp"
+
+namespace weft::collide {
+namespace {
+
+// A 10 x 10 grid crumpled by random offsets of up to half a cell, so that distant parts of it overlap.
+struct Crumpled {
+  Vec3s x;
+  Tris t;
+  explicit Crumpled(unsigned seed, double amplitude) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-amplitude, amplitude);
+    for (int i = 0; i < 10; ++i)
+      for (int j = 0; j < 10; ++j) x.push_back(Vec3(0.1 * i + u(rng), u(rng), 0.1 * j + u(rng)));
+    for (int i = 0; i < 9; ++i)
+      for (int j = 0; j < 9; ++j) {
+        const int a = 10 * i + j;
+        t.push_back({a, a + 10, a + 1});
+        t.push_back({a + 1, a + 10, a + 11});
+      }
+  }
+};
+
+Box3 box_of(const Vec3s& x, std::initializer_list<int> vertices, double pad) {
+  Box3 b;
+  for (int v : vertices) b.extend(x[v]);
+  b.min().array() -= pad;
+  b.max().array() += pad;
+  return b;
+}
+
+Box3 swept_box(const Vec3s& x0, const Vec3s& x1, std::initializer_list<int> vertices, double pad) {
+  return box_of(x0, vertices, pad).merged(box_of(x1, vertices, pad));
+}
+
+// Every pair by brute force: the swept box of a vertex (x0 to x1) against that of a triangle, and of an edge
+// against an edge, each grown by pad per vertex.
+void all_pairs(const Vec3s& x0, const Vec3s& x1, const Tris& t, const std::vector<Edge>& e, double pad,
+               std::set<std::pair<int, int>>& vf, std::set<std::pair<int, int>>& ee) {
+  for (int p = 0; p < int(x0.size()); ++p)
+    for (int f = 0; f < int(t.size()); ++f) {
+      const Tri& tri = t[f];
+      if (tri[0] == p || tri[1] == p || tri[2] == p) continue;
+      if (swept_box(x0, x1, {p}, pad).intersects(swept_box(x0, x1, {tri[0], tri[1], tri[2]}, pad))) vf.insert({p, f});
+    }
+  for (int a = 0; a < int(e.size()); ++a)
+    for (int b = a + 1; b < int(e.size()); ++b) {
+      const Edge &ea = e[a], &eb = e[b];
+      if (ea[0] == eb[0] || ea[0] == eb[1] || ea[1] == eb[0] || ea[1] == eb[1]) continue;
+      if (swept_box(x0, x1, {ea[0], ea[1]}, pad).intersects(swept_box(x0, x1, {eb[0], eb[1]}, pad))) ee.insert({a, b});
+    }
+}
+
+void expect_same(const FeaturePairs& found, const std::set<std::pair<int, int>>& vf,
+                 const std::set<std::pair<int, int>>& ee) {
+  const std::set<std::pair<int, int>> got_vf(found.vertex_face.begin(), found.vertex_face.end());
+  const std::set<std::pair<int, int>> got_ee(found.edge_edge.begin(), found.edge_edge.end());
+  EXPECT_EQ(found.vertex_face.size(), got_vf.size()) << "a vertex-face pair was visited twice";
+  EXPECT_EQ(found.edge_edge.size(), got_ee.size()) << "an edge-edge pair was visited twice";
+  EXPECT_EQ(got_vf, vf);
+  EXPECT_EQ(got_ee, ee);
+}
+
+Vec3s relative(const Vec3s& x) {
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : x) mean += p / double(x.size());
+  Vec3s out = x;
+  for (Vec3& p : out) p -= mean;
+  return out;
+}
+
+const PairTest kAll = [](int, int) { return true; };
+
+TEST(MeshBvh, PairsEqualTheAllPairsBoxTest) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const Crumpled rest(seed, 0.0), moved(seed, 0.08);
+    MeshBvh bvh(rest.t, rest.x);  // built on the flat grid, refit to the crumpled one
+    const double pad = 0.01;
+    bvh.refit(moved.x, pad);
+    std::set<std::pair<int, int>> vf, ee;
+    all_pairs(moved.x, moved.x, moved.t, bvh.edges(), pad, vf, ee);
+    ASSERT_GT(vf.size() + ee.size(), 100u);  // the crumpling makes many distant parts overlap
+    expect_same(bvh.pairs(kAll, kAll), vf, ee);
+  }
+}
+
+TEST(MeshBvh, SweptBoxesHoldBothEnds) {
+  const Crumpled a(7, 0.05), b(8, 0.05);
+  MeshBvh bvh(a.t, a.x);
+  bvh.refit(a.x, b.x, 0.002);
+  std::set<std::pair<int, int>> vf, ee;
+  all_pairs(a.x, b.x, a.t, bvh.edges(), 0.002, vf, ee);
+  ASSERT_GT(vf.size() + ee.size(), 20u);
+  expect_same(bvh.pairs(kAll, kAll), vf, ee);
+}
+
+TEST(PairCache, HoldsEveryPairEachStepNeedsAndSearchesSeldom) {
+  // 40 steps of a crumpling grid that also falls 5 mm per step: every pair whose swept boxes overlap in a step
+  // (relative to the mean motion, which changes no pair's collision) is selected, and the list is searched far
+  // fewer times than there are steps (the fall does not count).
+  const Crumpled rest(9, 0.0), far(9, 0.06);
+  PairCache cache(rest.t, rest.x, 0.01);
+  Vec3s x0 = rest.x;
+  for (int step = 1; step <= 40; ++step) {
+    Vec3s x1(x0.size());
+    for (size_t i = 0; i < x0.size(); ++i)
+      x1[i] = rest.x[i] + (far.x[i] - rest.x[i]) * (step / 40.0) - Vec3(0, 5e-3 * step, 0);
+    cache.cover(x0, x1, 0.001);
+    std::set<std::pair<int, int>> vf, ee;
+    all_pairs(relative(x0), relative(x1), rest.t, cache.bvh().edges(), 0.001, vf, ee);
+    const FeaturePairs got = cache.select(nullptr, {}, kAll, kAll);
+    const std::set<std::pair<int, int>> got_vf(got.vertex_face.begin(), got.vertex_face.end());
+    const std::set<std::pair<int, int>> got_ee(got.edge_edge.begin(), got.edge_edge.end());
+    for (const auto& p : vf) EXPECT_TRUE(got_vf.count(p)) << "step " << step << ": vertex " << p.first;
+    for (const auto& p : ee) EXPECT_TRUE(got_ee.count(p)) << "step " << step << ": edges " << p.first;
+    x0 = x1;
+  }
+  EXPECT_LT(cache.searches(), 20);
+  EXPECT_GT(cache.searches(), 1);  // the crumpling does make it search again
+}
+
+TEST(MeshBvh, TheNarrowTestDecidesAndTheOrderIsFixed) {
+  const Crumpled rest(4, 0.0), moved(4, 0.08);
+  MeshBvh bvh(rest.t, rest.x);
+  bvh.refit(moved.x, 0.01);
+  const FeaturePairs all = bvh.pairs(kAll, kAll);
+  const FeaturePairs even = bvh.pairs([](int p, int) { return p % 2 == 0; }, [](int a, int) { return a % 2 == 0; });
+  EXPECT_EQ(even.vertex_face_candidates, all.vertex_face_candidates);
+  EXPECT_EQ(even.edge_edge_candidates, all.edge_edge_candidates);
+  std::vector<std::pair<int, int>> expected;
+  for (const auto& p : all.vertex_face)
+    if (p.first % 2 == 0) expected.push_back(p);
+  EXPECT_EQ(even.vertex_face, expected);  // same traversal order, run twice
+}
+
+}  // namespace
+}  // namespace weft::collide
