@@ -11,6 +11,16 @@ scenes=("$@")
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+# Self-collision's cost: sphere_drape again with solver.self_collision on (issue 4's target: at most 1.5x off).
+if [ $# -eq 0 ]; then
+  python3 - scenes/sphere_drape.json "$out/sphere_drape+self.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s.setdefault("solver", {})["self_collision"] = True
+json.dump(s, open(sys.argv[2], "w"))
+PY
+  scenes+=("$out/sphere_drape+self.json")
+fi
 printf "%-28s %8s %7s %10s %10s %11s %14s %6s %10s %12s %10s\n" scene vertices frames wall_s ms/frame substeps/fr \
   ns/vert/substep exit max_strain sdf_ms/frame sdf_Mvox
 for scene in "${scenes[@]}"; do
@@ -36,5 +46,6 @@ print("%-28s %8d %7d %10.2f %10.1f %11.1f %14.0f %6s %10.4f %s" % (
     1e9 * wall / max(steps * v, 1), sys.argv[4], strain, sdf))
 PY
 done
-# The distance-field build on its own: a 50,000-triangle mesh at 5 mm voxels, half-width 3 (issue 3's figure).
-if [ $# -eq 0 ]; then echo; scripts/bench_sdf.sh; fi
+# The distance-field build on its own: a 50,000-triangle mesh at 5 mm voxels, half-width 3 (issue 3's figure);
+# the cloth-cloth broad and narrow phase on their own: refit and query time per triangle, CCD time per query.
+if [ $# -eq 0 ]; then echo; scripts/bench_sdf.sh; echo; scripts/bench_collide.sh; fi

@@ -52,7 +52,7 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
       {"mesh obstacle SDF", mesh_obstacles > 0, mesh_obstacles > 0 ? fields : "left out: no mesh obstacles"},
       {"self-collision", scene.solver.self_collision,
        scene.solver.self_collision
-           ? "repulsions, conservative CCD, rigid impact zones; exact intersection audit per frame"
+           ? "repulsions, conservative CCD, collision impulses, rigid impact zones; exact audit per frame"
            : "left out: solver.self_collision is false"},
       {"hdf5 cache", scene.output.hdf5, scene.output.hdf5 ? "cache.h5" : "left out: output.hdf5 is false"},
       {"obj sequence", scene.output.obj,
