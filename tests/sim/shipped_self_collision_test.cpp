@@ -19,7 +19,9 @@ namespace {
 
 const std::string kScenes = std::string(WEFT_SOURCE_DIR) + "/scenes";
 
-nlohmann::json read_scene(const std::string& name) { return nlohmann::json::parse(std::ifstream(kScenes + "/" + name)); }
+nlohmann::json read_scene(const std::string& name) {
+  return nlohmann::json::parse(std::ifstream(kScenes + "/" + name));
+}
 
 scene::Scene load(const nlohmann::json& j, const std::string& name) {
   return scene::load_scene_text(j.dump(), kScenes + "/" + name, kScenes);

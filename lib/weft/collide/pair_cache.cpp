@@ -53,49 +53,71 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
     kept.vertex_face.insert(kept.vertex_face.end(), found.vertex_face.begin(), found.vertex_face.end());
     kept.edge_edge.insert(kept.edge_edge.end(), found.edge_edge.begin(), found.edge_edge.end());
     list_ = std::move(kept);
+    index_list();
     return;
   }
   room_.resize(n);
   for (size_t i = 0; i < n; ++i) room_[i] = Box3(now_[i].min().array() - margin_, now_[i].max().array() + margin_);
   bvh_.refit(room_);
   list_ = bvh_.pairs(any, any);
+  index_list();
+}
+
+void PairCache::index_list() {
+  const Tris& triangles = bvh_.triangles();
+  const std::vector<Edge>& edges = bvh_.edges();
+  const size_t nvf = list_.vertex_face.size(), total = size();
+  quads_.resize(total);
+  for (size_t k = 0; k < nvf; ++k) {
+    const Tri& t = triangles[list_.vertex_face[k].second];
+    quads_[k] = {list_.vertex_face[k].first, t[0], t[1], t[2]};
+  }
+  for (size_t k = nvf; k < total; ++k) {
+    const Edge &a = edges[list_.edge_edge[k - nvf].first], &b = edges[list_.edge_edge[k - nvf].second];
+    quads_[k] = {a[0], a[1], b[0], b[1]};
+  }
+  // Entries by vertex (compressed rows), for selections of the pairs of a few dirty vertices.
+  const size_t n = room_.size();
+  first_entry_.assign(n + 1, 0);
+  for (const auto& q : quads_)
+    for (int v : q) ++first_entry_[v + 1];
+  for (size_t v = 0; v < n; ++v) first_entry_[v + 1] += first_entry_[v];
+  entries_.resize(first_entry_[n]);
+  std::vector<size_t> fill(first_entry_.begin(), first_entry_.end() - 1);
+  for (size_t k = 0; k < total; ++k)
+    for (int v : quads_[k]) entries_[fill[v]++] = static_cast<int>(k);
 }
 
 FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& skip, const PairTest& vertex_face,
                                const PairTest& edge_edge) const {
-  const Tris& triangles = bvh_.triangles();
-  const std::vector<Edge>& edges = bvh_.edges();
-  const size_t nvf = list_.vertex_face.size(), nee = list_.edge_edge.size();
-  std::vector<char> state(nvf + nee, 0);  // 1: boxes overlap (a candidate), 2: and the test holds
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, nvf + nee, 2048), [&](const tbb::blocked_range<size_t>& r) {
+  const size_t nvf = list_.vertex_face.size(), total = size();
+  std::vector<char> state(total, dirty ? 0 : 1);  // 1: to look at, 2: boxes overlap, 3: and the test holds
+  if (dirty)
+    for (size_t v = 0; v < dirty->size(); ++v)
+      if ((*dirty)[v])
+        for (size_t e = first_entry_[v]; e < first_entry_[v + 1]; ++e) state[entries_[e]] = 1;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, total, 2048), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t k = r.begin(); k < r.end(); ++k) {
-      std::array<int, 4> q;
-      if (k < nvf) {
-        const Tri& t = triangles[list_.vertex_face[k].second];
-        q = {list_.vertex_face[k].first, t[0], t[1], t[2]};
-      } else {
-        const Edge &a = edges[list_.edge_edge[k - nvf].first], &b = edges[list_.edge_edge[k - nvf].second];
-        q = {a[0], a[1], b[0], b[1]};
-      }
-      if (dirty && !((*dirty)[q[0]] || (*dirty)[q[1]] || (*dirty)[q[2]] || (*dirty)[q[3]])) continue;
+      if (!state[k]) continue;
+      state[k] = 0;
+      const std::array<int, 4>& q = quads_[k];
       const bool overlap = k < nvf ? now_[q[0]].intersects(now_[q[1]].merged(now_[q[2]]).merged(now_[q[3]]))
                                    : now_[q[0]].merged(now_[q[1]]).intersects(now_[q[2]].merged(now_[q[3]]));
-      if (!overlap) continue;
-      if (skip && skip(q)) continue;
-      state[k] = 1;
+      if (!overlap || (skip && skip(q))) continue;
+      state[k] = 2;
       const bool holds = k < nvf ? vertex_face(list_.vertex_face[k].first, list_.vertex_face[k].second)
                                  : edge_edge(list_.edge_edge[k - nvf].first, list_.edge_edge[k - nvf].second);
-      if (holds) state[k] = 2;
+      if (holds) state[k] = 3;
     }
   });
   FeaturePairs out;
   for (size_t k = 0; k < nvf; ++k) {
-    out.vertex_face_candidates += state[k] > 0;
-    if (state[k] == 2) out.vertex_face.push_back(list_.vertex_face[k]);
+    out.vertex_face_candidates += state[k] > 1;
+    if (state[k] == 3) out.vertex_face.push_back(list_.vertex_face[k]);
   }
-  for (size_t k = 0; k < nee; ++k) {
-    out.edge_edge_candidates += state[nvf + k] > 0;
-    if (state[nvf + k] == 2) out.edge_edge.push_back(list_.edge_edge[k]);
+  for (size_t k = nvf; k < total; ++k) {
+    out.edge_edge_candidates += state[k] > 1;
+    if (state[k] == 3) out.edge_edge.push_back(list_.edge_edge[k - nvf]);
   }
   return out;
 }

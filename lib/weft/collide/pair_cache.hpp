@@ -55,7 +55,12 @@ class PairCache {
   FeaturePairs list_;
   std::vector<Box3> room_;  ///< per vertex, the box the list was searched with (relative to the mean motion)
   std::vector<Box3> now_;   ///< per vertex, the box of the last cover()
+  std::vector<std::array<int, 4>> quads_;  ///< per list entry (vertex-face, then edge-edge), its four vertices
+  std::vector<size_t> first_entry_;        ///< per vertex, where its entries start in entries_ (#V + 1)
+  std::vector<int> entries_;               ///< list entries by vertex, ascending
   long long searches_ = 0;
+
+  void index_list();
 };
 
 }  // namespace weft::collide
