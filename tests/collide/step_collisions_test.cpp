@@ -13,6 +13,7 @@
 
 #include "ply.hpp"
 #include "weft/collide/ccd.hpp"
+#include "weft/core/closest_point.hpp"
 
 namespace weft::collide {
 namespace {
@@ -87,9 +88,57 @@ StepCollisions ccd_on_every_candidate(const Vec3s& x0, const Vec3s& x1, const Tr
   return out;
 }
 
-TEST(StepCollisions, TheMotionBoundDropsNothingTheCcdFinds) {
+// The smallest distance of a pair over the step, from 4000 steps of t, less what the pair can close between two of
+// them (half a step times its largest relative vertex displacement): a rigorous lower bound, by brute force.
+double least_gap(const std::array<Vec3, 4>& a, const std::array<Vec3, 4>& b, bool is_vertex_face) {
+  const int split = is_vertex_face ? 1 : 2, n = 4000;
+  double far = 0.0, least = 1e30;
+  for (int i = 0; i < split; ++i)
+    for (int j = split; j < 4; ++j) far = std::max(far, ((b[i] - a[i]) - (b[j] - a[j])).norm());
+  for (int k = 0; k <= n; ++k) {
+    std::array<Vec3, 4> p;
+    for (int q = 0; q < 4; ++q) p[q] = a[q] + (double(k) / n) * (b[q] - a[q]);
+    double d;
+    if (is_vertex_face) {
+      d = (p[0] - closest_point_on_triangle(p[0], p[1], p[2], p[3]).point).norm();
+    } else {
+      const SegmentPoints c = closest_points_on_segments(p[0], p[1], p[2], p[3]);
+      d = (p[0] + c.s * (p[1] - p[0]) - p[2] - c.u * (p[3] - p[2])).norm();
+    }
+    least = std::min(least, d);
+  }
+  return least - 0.5 * far / n;
+}
+
+// `bounded` holds a subset of `full` (CCD on every candidate), and what it leaves out stays farther apart than d:
+// the CCD's false alarms (it reports pairs that come within its tolerance of touching).
+void expect_only_false_alarms_left_out(const StepCollisions& bounded, const StepCollisions& full, const Vec3s& x0,
+                                       const Vec3s& x1, const Tris& t, double d) {
+  const std::vector<Edge> e = unique_edges(t);
+  for (const auto& p : bounded.vertex_face)
+    EXPECT_TRUE(std::binary_search(full.vertex_face.begin(), full.vertex_face.end(), p));
+  for (const auto& p : bounded.edge_edge)
+    EXPECT_TRUE(std::binary_search(full.edge_edge.begin(), full.edge_edge.end(), p));
+  for (const auto& [v, f] : full.vertex_face) {
+    if (std::binary_search(bounded.vertex_face.begin(), bounded.vertex_face.end(), std::make_pair(v, f))) continue;
+    EXPECT_GT(
+        least_gap({x0[v], x0[t[f][0]], x0[t[f][1]], x0[t[f][2]]}, {x1[v], x1[t[f][0]], x1[t[f][1]], x1[t[f][2]]}, true),
+        d)
+        << "vertex " << v << " face " << f;
+  }
+  for (const auto& [i, j] : full.edge_edge) {
+    if (std::binary_search(bounded.edge_edge.begin(), bounded.edge_edge.end(), std::make_pair(i, j))) continue;
+    EXPECT_GT(least_gap({x0[e[i][0]], x0[e[i][1]], x0[e[j][0]], x0[e[j][1]]},
+                        {x1[e[i][0]], x1[e[i][1]], x1[e[j][0]], x1[e[j][1]]}, false),
+              d)
+        << "edges " << i << ", " << j;
+  }
+}
+
+TEST(StepCollisions, TheDistanceBoundsDropOnlyPairsThatStayApart) {
   // Two stacked 12 x 12 layers 1 mm apart (parallel edges everywhere), jittered and closing at random speeds, and
-  // the funnel step when its data is there: the bounded search finds exactly what CCD on every candidate finds.
+  // the funnel step when its data is there: the search with its distance bounds and coplanarity test finds what CCD
+  // on every candidate finds, but for pairs a brute-force scan of the step shows apart (CCD false alarms).
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 4; ++trial) {
@@ -111,9 +160,8 @@ TEST(StepCollisions, TheMotionBoundDropsNothingTheCcdFinds) {
     }
     for (double d : {0.0, 5e-4}) {
       const StepCollisions bounded = step_collisions(x0, x1, t, d), full = ccd_on_every_candidate(x0, x1, t, d);
-      ASSERT_GT(full.vertex_face.size() + full.edge_edge.size(), 10u);  // the layers do collide
-      EXPECT_EQ(bounded.vertex_face, full.vertex_face);
-      EXPECT_EQ(bounded.edge_edge, full.edge_edge);
+      ASSERT_GT(bounded.vertex_face.size() + bounded.edge_edge.size(), 10u);  // the layers do collide
+      expect_only_false_alarms_left_out(bounded, full, x0, x1, t, d);
     }
   }
   if (!fs::exists(funnel())) GTEST_SKIP() << "validation data missing: " << funnel().string();
@@ -121,8 +169,7 @@ TEST(StepCollisions, TheMotionBoundDropsNothingTheCcdFinds) {
   const test::PlyMesh b = test::read_binary_ply((funnel() / "frames" / "228.ply").string());
   const StepCollisions bounded = step_collisions(a.vertices, b.vertices, a.triangles, 0.0);
   const StepCollisions full = ccd_on_every_candidate(a.vertices, b.vertices, a.triangles, 0.0);
-  EXPECT_EQ(bounded.vertex_face, full.vertex_face);
-  EXPECT_EQ(bounded.edge_edge, full.edge_edge);
+  expect_only_false_alarms_left_out(bounded, full, a.vertices, b.vertices, a.triangles, 0.0);
 }
 
 TEST(StepCollisions, UniqueEdgesAreSortedByMaxThenMinVertex) {

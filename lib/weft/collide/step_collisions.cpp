@@ -13,17 +13,32 @@ namespace {
 // about sqrt(machine epsilon) x length = 1.5e-8 m for a 1 m edge), far below anything a cloth resolves.
 constexpr double kBoundSlack = 1e-7;  // m
 
-// Whether two primitives at distance d0 at the step's start can come within `min_distance`: under linear motion
-// their gap changes by at most the largest relative displacement D of a vertex of one against a vertex of the
-// other (each point of a primitive moves by a convex combination of its vertices' displacements), so d0 > D +
-// min_distance proves the pair apart for the whole step. Most candidates of a cloth are neighbours moving together;
-// this spares them the CCD.
-bool may_meet(double d0, const std::array<Vec3, 4>& dx, int split, double min_distance) {
-  double far = 0.0;
-  for (int i = 0; i < split; ++i)
-    for (int j = split; j < 4; ++j) far = std::max(far, (dx[i] - dx[j]).squaredNorm());
-  return d0 <= std::sqrt(far) + min_distance + kBoundSlack;
+// The distance between the pair's primitives at time t of the step, given their four points at its start (a) and
+// end (b): vertex 0 against triangle 1-3, or edge 0-1 against edge 2-3.
+double gap_at(const std::array<Vec3, 4>& a, const std::array<Vec3, 4>& b, double t, bool is_vertex_face) {
+  std::array<Vec3, 4> p;
+  for (int k = 0; k < 4; ++k) p[k] = a[k] + t * (b[k] - a[k]);
+  if (is_vertex_face) return (p[0] - closest_point_on_triangle(p[0], p[1], p[2], p[3]).point).norm();
+  const SegmentPoints c = closest_points_on_segments(p[0], p[1], p[2], p[3]);
+  return (p[0] + c.s * (p[1] - p[0]) - p[2] - c.u * (p[3] - p[2])).norm();
 }
+
+// Under linear motion the pair's distance d(t) changes no faster than the largest relative displacement D of a
+// vertex of one primitive against a vertex of the other (each point of a primitive moves by a convex combination of
+// its vertices' displacements). So on [lo, hi], d(t) >= (d(lo) + d(hi) - (hi - lo) D) / 2, and when that exceeds
+// `reach` the pair stays apart there; otherwise the interval is halved, a few times. Most candidates of a cloth
+// (neighbours moving together, layers resting on each other) are proved apart this way, without the CCD.
+bool stays_apart(const std::array<Vec3, 4>& a, const std::array<Vec3, 4>& b, bool is_vertex_face, double lo,
+                 double d_lo, double hi, double d_hi, double D, double reach, int depth) {
+  if (0.5 * (d_lo + d_hi - (hi - lo) * D) > reach) return true;
+  if (depth == 0) return false;
+  const double mid = 0.5 * (lo + hi), d_mid = gap_at(a, b, mid, is_vertex_face);
+  return d_mid > reach && stays_apart(a, b, is_vertex_face, lo, d_lo, mid, d_mid, D, reach, depth - 1) &&
+         stays_apart(a, b, is_vertex_face, mid, d_mid, hi, d_hi, D, reach, depth - 1);
+}
+
+// Halvings of the step in stays_apart: at most 2^4 - 1 more distances, against a CCD that costs ~100 of them.
+constexpr int kApartDepth = 4;
 
 // Whether the four points (a moving vertex and triangle, or two edges) can become coplanar during the step, which a
 // touch at zero distance needs. Their triple product u . (v x w), with u, v, w differences of the points and linear
@@ -50,25 +65,37 @@ bool may_be_coplanar(const std::array<Vec3, 4>& t0, const std::array<Vec3, 4>& t
 
 }  // namespace
 
-bool vertex_face_meets(const Vec3s& x0, const Vec3s& x1, int p, const Tri& t, double min_distance) {
-  const double d0 = (x0[p] - closest_point_on_triangle(x0[p], x0[t[0]], x0[t[1]], x0[t[2]]).point).norm();
-  if (!may_meet(d0, {x1[p] - x0[p], x1[t[0]] - x0[t[0]], x1[t[1]] - x0[t[1]], x1[t[2]] - x0[t[2]]}, 1, min_distance))
+namespace {
+
+// Whether the pair (four points at the step's start a and end b) may come within min_distance: the distance bound,
+// the coplanarity test (at zero distance), then the CCD.
+bool pair_meets(const std::array<Vec3, 4>& a, const std::array<Vec3, 4>& b, bool is_vertex_face, double min_distance) {
+  const int split = is_vertex_face ? 1 : 2;
+  double far = 0.0;
+  for (int i = 0; i < split; ++i)
+    for (int j = split; j < 4; ++j) far = std::max(far, ((b[i] - a[i]) - (b[j] - a[j])).squaredNorm());
+  const double D = std::sqrt(far), reach = min_distance + kBoundSlack;
+  const double d0 = gap_at(a, b, 0.0, is_vertex_face);
+  if (d0 > D + reach) return false;  // d(t) >= d0 - t D
+  if (min_distance == 0.0 &&
+      !may_be_coplanar(a, b,
+                       is_vertex_face ? std::array<int, 6>{0, 1, 2, 1, 3, 1} : std::array<int, 6>{2, 0, 1, 0, 3, 2}))
     return false;
-  const std::array<Vec3, 4> a = {x0[p], x0[t[0]], x0[t[1]], x0[t[2]]}, b = {x1[p], x1[t[0]], x1[t[1]], x1[t[2]]};
-  if (min_distance == 0.0 && !may_be_coplanar(a, b, {0, 1, 2, 1, 3, 1})) return false;
-  return vertex_face_ccd(a, b, min_distance, nullptr);
+  if (d0 > reach &&
+      stays_apart(a, b, is_vertex_face, 0.0, d0, 1.0, gap_at(a, b, 1.0, is_vertex_face), D, reach, kApartDepth))
+    return false;
+  return is_vertex_face ? vertex_face_ccd(a, b, min_distance, nullptr) : edge_edge_ccd(a, b, min_distance, nullptr);
+}
+
+}  // namespace
+
+bool vertex_face_meets(const Vec3s& x0, const Vec3s& x1, int p, const Tri& t, double min_distance) {
+  return pair_meets({x0[p], x0[t[0]], x0[t[1]], x0[t[2]]}, {x1[p], x1[t[0]], x1[t[1]], x1[t[2]]}, true, min_distance);
 }
 
 bool edge_edge_meets(const Vec3s& x0, const Vec3s& x1, const Edge& a, const Edge& b, double min_distance) {
-  const SegmentPoints c = closest_points_on_segments(x0[a[0]], x0[a[1]], x0[b[0]], x0[b[1]]);
-  const double d0 = (x0[a[0]] + c.s * (x0[a[1]] - x0[a[0]]) - x0[b[0]] - c.u * (x0[b[1]] - x0[b[0]])).norm();
-  if (!may_meet(d0, {x1[a[0]] - x0[a[0]], x1[a[1]] - x0[a[1]], x1[b[0]] - x0[b[0]], x1[b[1]] - x0[b[1]]}, 2,
-                min_distance))
-    return false;
-  const std::array<Vec3, 4> s0 = {x0[a[0]], x0[a[1]], x0[b[0]], x0[b[1]]},
-                            s1 = {x1[a[0]], x1[a[1]], x1[b[0]], x1[b[1]]};
-  if (min_distance == 0.0 && !may_be_coplanar(s0, s1, {2, 0, 1, 0, 3, 2})) return false;
-  return edge_edge_ccd(s0, s1, min_distance, nullptr);
+  return pair_meets({x0[a[0]], x0[a[1]], x0[b[0]], x0[b[1]]}, {x1[a[0]], x1[a[1]], x1[b[0]], x1[b[1]]}, false,
+                    min_distance);
 }
 
 StepCollisions step_collisions(MeshBvh& bvh, const Vec3s& x0, const Vec3s& x1, double min_distance) {
