@@ -69,7 +69,7 @@ TEST(StepCollisions, FindsEveryCollidingPairOfTheClothFunnelStep) {
   }
 }
 
-// Every candidate through the CCD itself, without the motion bound that spares most of them.
+// Every candidate through the CCD itself (with the step's settings), without the bounds that spare most of them.
 StepCollisions ccd_on_every_candidate(const Vec3s& x0, const Vec3s& x1, const Tris& t, double min_distance) {
   MeshBvh bvh(t, x0);
   bvh.refit(x0, x1, 0.5 * min_distance);
@@ -77,11 +77,13 @@ StepCollisions ccd_on_every_candidate(const Vec3s& x0, const Vec3s& x1, const Tr
   StepCollisions out = bvh.pairs(
       [&](int p, int f) {
         return vertex_face_ccd({x0[p], x0[t[f][0]], x0[t[f][1]], x0[t[f][2]]},
-                               {x1[p], x1[t[f][0]], x1[t[f][1]], x1[t[f][2]]}, min_distance, nullptr);
+                               {x1[p], x1[t[f][0]], x1[t[f][1]], x1[t[f][2]]}, min_distance, nullptr,
+                               step_ccd_settings());
       },
       [&](int i, int j) {
         return edge_edge_ccd({x0[e[i][0]], x0[e[i][1]], x0[e[j][0]], x0[e[j][1]]},
-                             {x1[e[i][0]], x1[e[i][1]], x1[e[j][0]], x1[e[j][1]]}, min_distance, nullptr);
+                             {x1[e[i][0]], x1[e[i][1]], x1[e[j][0]], x1[e[j][1]]}, min_distance, nullptr,
+                             step_ccd_settings());
       });
   std::sort(out.vertex_face.begin(), out.vertex_face.end());
   std::sort(out.edge_edge.begin(), out.edge_edge.end());

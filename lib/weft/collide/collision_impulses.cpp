@@ -27,11 +27,10 @@ bool contact_at_impact(const Vec3s& x, const Vec3s& v, double dt, const std::arr
     a[k] = x[q[k]];
     b[k] = x[q[k]] + dt * v[q[k]];
   }
-  // The normal needs the time of impact only roughly: a few hundred boxes give a lower bound close to it.
-  CcdSettings rough;
-  rough.max_toi_boxes = 256;
+  const CcdSettings settings = step_ccd_settings();
   double toi = 0.0;
-  if (!(is_vertex_face ? vertex_face_ccd(a, b, 0.0, &toi, rough) : edge_edge_ccd(a, b, 0.0, &toi, rough))) return false;
+  if (!(is_vertex_face ? vertex_face_ccd(a, b, 0.0, &toi, settings) : edge_edge_ccd(a, b, 0.0, &toi, settings)))
+    return false;
   std::array<Vec3, 4> at;
   for (int k = 0; k < 4; ++k) at[k] = a[k] + toi * (b[k] - a[k]);
   Vec3 n;

@@ -32,92 +32,90 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
     left_count += left[i];
   }
   if (left_count == 0) return;
+  room_.resize(n);
+  for (size_t i = 0; i < n; ++i)
+    if (left[i]) room_[i] = Box3(now_[i].min().array() - margin_, now_[i].max().array() + margin_);
+  bvh_.refit(room_);
   const PairTest any = [](int, int) { return true; };
   ++searches_;
-  // Few vertices out of room: keep the pairs of the others (their rooms did not change) and search only for the
-  // pairs of those that left, visiting only the subtrees that hold them.
+  // Few vertices out of room: the pairs of the others stay (their rooms did not change); those of the vertices that
+  // left are dropped and searched again, visiting only the subtrees that hold them.
   if (!is_new && left_count * kPartialShare < n) {
-    for (size_t i = 0; i < n; ++i)
-      if (left[i]) room_[i] = Box3(now_[i].min().array() - margin_, now_[i].max().array() + margin_);
-    bvh_.refit(room_);
-    const Tris& triangles = bvh_.triangles();
-    const std::vector<Edge>& edges = bvh_.edges();
-    FeaturePairs kept;
-    for (const auto& [p, f] : list_.vertex_face)
-      if (!(left[p] || left[triangles[f][0]] || left[triangles[f][1]] || left[triangles[f][2]]))
-        kept.vertex_face.emplace_back(p, f);
-    for (const auto& [a, b] : list_.edge_edge)
-      if (!(left[edges[a][0]] || left[edges[a][1]] || left[edges[b][0]] || left[edges[b][1]]))
-        kept.edge_edge.emplace_back(a, b);
-    const FeaturePairs found = bvh_.pairs(any, any, &left);
-    kept.vertex_face.insert(kept.vertex_face.end(), found.vertex_face.begin(), found.vertex_face.end());
-    kept.edge_edge.insert(kept.edge_edge.end(), found.edge_edge.begin(), found.edge_edge.end());
-    list_ = std::move(kept);
-    index_list();
+    for (size_t v = 0; v < n; ++v) {
+      if (!left[v]) continue;
+      for (int e : of_vertex_[v])
+        if (entries_[e].is_alive) {
+          entries_[e].is_alive = false;
+          ++dead_;
+        }
+    }
+    add(bvh_.pairs(any, any, &left));
+    if (4 * dead_ > entries_.size()) compact();
     return;
   }
-  room_.resize(n);
   for (size_t i = 0; i < n; ++i) room_[i] = Box3(now_[i].min().array() - margin_, now_[i].max().array() + margin_);
   bvh_.refit(room_);
-  list_ = bvh_.pairs(any, any);
-  index_list();
+  entries_.clear();
+  dead_ = 0;
+  of_vertex_.assign(n, {});
+  add(bvh_.pairs(any, any));
 }
 
-void PairCache::index_list() {
+void PairCache::add(const FeaturePairs& found) {
   const Tris& triangles = bvh_.triangles();
   const std::vector<Edge>& edges = bvh_.edges();
-  const size_t nvf = list_.vertex_face.size(), total = size();
-  quads_.resize(total);
-  for (size_t k = 0; k < nvf; ++k) {
-    const Tri& t = triangles[list_.vertex_face[k].second];
-    quads_[k] = {list_.vertex_face[k].first, t[0], t[1], t[2]};
+  const auto push = [&](int first, int second, bool is_vertex_face, const std::array<int, 4>& quad) {
+    for (int v : quad) of_vertex_[v].push_back(static_cast<int>(entries_.size()));
+    entries_.push_back({first, second, is_vertex_face, quad, true});
+  };
+  for (const auto& [p, f] : found.vertex_face) {
+    const Tri& t = triangles[f];
+    push(p, f, true, {p, t[0], t[1], t[2]});
   }
-  for (size_t k = nvf; k < total; ++k) {
-    const Edge &a = edges[list_.edge_edge[k - nvf].first], &b = edges[list_.edge_edge[k - nvf].second];
-    quads_[k] = {a[0], a[1], b[0], b[1]};
-  }
-  // Entries by vertex (compressed rows), for selections of the pairs of a few dirty vertices.
-  const size_t n = room_.size();
-  first_entry_.assign(n + 1, 0);
-  for (const auto& q : quads_)
-    for (int v : q) ++first_entry_[v + 1];
-  for (size_t v = 0; v < n; ++v) first_entry_[v + 1] += first_entry_[v];
-  entries_.resize(first_entry_[n]);
-  std::vector<size_t> fill(first_entry_.begin(), first_entry_.end() - 1);
-  for (size_t k = 0; k < total; ++k)
-    for (int v : quads_[k]) entries_[fill[v]++] = static_cast<int>(k);
+  for (const auto& [i, j] : found.edge_edge) push(i, j, false, {edges[i][0], edges[i][1], edges[j][0], edges[j][1]});
+}
+
+void PairCache::compact() {
+  std::vector<Entry> alive;
+  alive.reserve(entries_.size() - dead_);
+  for (const Entry& e : entries_)
+    if (e.is_alive) alive.push_back(e);
+  entries_ = std::move(alive);
+  dead_ = 0;
+  for (auto& list : of_vertex_) list.clear();
+  for (size_t k = 0; k < entries_.size(); ++k)
+    for (int v : entries_[k].quad) of_vertex_[v].push_back(static_cast<int>(k));
 }
 
 FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& skip, const PairTest& vertex_face,
                                const PairTest& edge_edge) const {
-  const size_t nvf = list_.vertex_face.size(), total = size();
-  std::vector<char> state(total, dirty ? 0 : 1);  // 1: to look at, 2: boxes overlap, 3: and the test holds
-  if (dirty)
+  const size_t total = entries_.size();
+  std::vector<char> state(total, 0);  // 1: to look at, 2: boxes overlap, 3: and the test holds
+  if (dirty) {
     for (size_t v = 0; v < dirty->size(); ++v)
       if ((*dirty)[v])
-        for (size_t e = first_entry_[v]; e < first_entry_[v + 1]; ++e) state[entries_[e]] = 1;
+        for (int e : of_vertex_[v]) state[e] = entries_[e].is_alive;
+  } else {
+    for (size_t k = 0; k < total; ++k) state[k] = entries_[k].is_alive;
+  }
   tbb::parallel_for(tbb::blocked_range<size_t>(0, total, 2048), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t k = r.begin(); k < r.end(); ++k) {
       if (!state[k]) continue;
       state[k] = 0;
-      const std::array<int, 4>& q = quads_[k];
-      const bool overlap = k < nvf ? now_[q[0]].intersects(now_[q[1]].merged(now_[q[2]]).merged(now_[q[3]]))
-                                   : now_[q[0]].merged(now_[q[1]]).intersects(now_[q[2]].merged(now_[q[3]]));
+      const Entry& e = entries_[k];
+      const std::array<int, 4>& q = e.quad;
+      const bool overlap = e.is_vertex_face ? now_[q[0]].intersects(now_[q[1]].merged(now_[q[2]]).merged(now_[q[3]]))
+                                            : now_[q[0]].merged(now_[q[1]]).intersects(now_[q[2]].merged(now_[q[3]]));
       if (!overlap || (skip && skip(q))) continue;
       state[k] = 2;
-      const bool holds = k < nvf ? vertex_face(list_.vertex_face[k].first, list_.vertex_face[k].second)
-                                 : edge_edge(list_.edge_edge[k - nvf].first, list_.edge_edge[k - nvf].second);
-      if (holds) state[k] = 3;
+      if (e.is_vertex_face ? vertex_face(e.first, e.second) : edge_edge(e.first, e.second)) state[k] = 3;
     }
   });
   FeaturePairs out;
-  for (size_t k = 0; k < nvf; ++k) {
-    out.vertex_face_candidates += state[k] > 1;
-    if (state[k] == 3) out.vertex_face.push_back(list_.vertex_face[k]);
-  }
-  for (size_t k = nvf; k < total; ++k) {
-    out.edge_edge_candidates += state[k] > 1;
-    if (state[k] == 3) out.edge_edge.push_back(list_.edge_edge[k - nvf]);
+  for (size_t k = 0; k < total; ++k) {
+    const Entry& e = entries_[k];
+    (e.is_vertex_face ? out.vertex_face_candidates : out.edge_edge_candidates) += state[k] > 1;
+    if (state[k] == 3) (e.is_vertex_face ? out.vertex_face : out.edge_edge).emplace_back(e.first, e.second);
   }
   return out;
 }

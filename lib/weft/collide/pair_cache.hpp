@@ -47,20 +47,26 @@ class PairCache {
   long long searches() const { return searches_; }  ///< traversals so far (partial ones too)
   /// A search is partial (only the pairs of vertices that left their room) while fewer than 1 in this many left.
   static constexpr size_t kPartialShare = 8;
-  size_t size() const { return list_.vertex_face.size() + list_.edge_edge.size(); }
+  size_t size() const { return entries_.size() - dead_; }  ///< pairs on the list
 
  private:
+  struct Entry {
+    int first, second;  ///< (vertex, triangle) or (edge, edge)
+    bool is_vertex_face;
+    std::array<int, 4> quad;  ///< its four vertices
+    bool is_alive;
+  };
+  void add(const FeaturePairs& found);
+  void compact();
+
   MeshBvh bvh_;
   double margin_;
-  FeaturePairs list_;
+  std::vector<Entry> entries_;  ///< the list, in the order found; dead ones wait for compact()
+  size_t dead_ = 0;
+  std::vector<std::vector<int>> of_vertex_;  ///< per vertex, its entries (dead ones too)
   std::vector<Box3> room_;  ///< per vertex, the box the list was searched with (relative to the mean motion)
   std::vector<Box3> now_;   ///< per vertex, the box of the last cover()
-  std::vector<std::array<int, 4>> quads_;  ///< per list entry (vertex-face, then edge-edge), its four vertices
-  std::vector<size_t> first_entry_;        ///< per vertex, where its entries start in entries_ (#V + 1)
-  std::vector<int> entries_;               ///< list entries by vertex, ascending
   long long searches_ = 0;
-
-  void index_list();
 };
 
 }  // namespace weft::collide

@@ -84,10 +84,19 @@ bool pair_meets(const std::array<Vec3, 4>& a, const std::array<Vec3, 4>& b, bool
   if (d0 > reach &&
       stays_apart(a, b, is_vertex_face, 0.0, d0, 1.0, gap_at(a, b, 1.0, is_vertex_face), D, reach, kApartDepth))
     return false;
-  return is_vertex_face ? vertex_face_ccd(a, b, min_distance, nullptr) : edge_edge_ccd(a, b, min_distance, nullptr);
+  const CcdSettings settings = step_ccd_settings();
+  return is_vertex_face ? vertex_face_ccd(a, b, min_distance, nullptr, settings)
+                        : edge_edge_ccd(a, b, min_distance, nullptr, settings);
 }
 
 }  // namespace
+
+CcdSettings step_ccd_settings() {
+  CcdSettings s;
+  s.max_boxes = 2000;
+  s.max_toi_boxes = 256;
+  return s;
+}
 
 bool vertex_face_meets(const Vec3s& x0, const Vec3s& x1, int p, const Tri& t, double min_distance) {
   return pair_meets({x0[p], x0[t[0]], x0[t[1]], x0[t[2]]}, {x1[p], x1[t[0]], x1[t[1]], x1[t[2]]}, true, min_distance);

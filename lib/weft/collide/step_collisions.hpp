@@ -3,6 +3,7 @@
 // hierarchy of boxes swept over the step, mesh_bvh.hpp) and the conservative narrow phase (ccd.hpp).
 #include <vector>
 
+#include "weft/collide/ccd.hpp"
 #include "weft/collide/mesh_bvh.hpp"
 #include "weft/core/types.hpp"
 
@@ -10,6 +11,11 @@ namespace weft::collide {
 
 /// Colliding pairs, each list sorted, and the candidates the broad phase passed to the narrow phase.
 using StepCollisions = FeaturePairs;
+
+/// The CCD settings of the step's collision detection: a query that needs more than 2000 boxes (a near-degenerate
+/// configuration, grazing for a whole interval) is reported as a contact, which is conservative and leaves it to the
+/// collision response; the time of impact gets 256 boxes (a lower bound a few percent below the exact one).
+CcdSettings step_ccd_settings();
 
 /// Whether vertex p may come within `min_distance` (m) of triangle t while every vertex moves linearly from x0 to
 /// x1 (m). Conservative: never false when it does (ccd.hpp). A pair whose distance at the start exceeds what the

@@ -159,7 +159,7 @@ StepReport World::step(double t1, bool is_strict) {
   // Respond: obstacle contact with interface forecasting, alternated with strain limiting (step 2).
   const int unresolved = respond_and_limit(t1, dt, v_half, is_strict);
   // Cloth-cloth contact last, as Bridson et al. 2002 order it: repulsions, then collisions until none is left.
-  const std::string self_contact_failure = self_contact_ ? respond_to_self(dt, v_half) : std::string();
+  const std::string self_contact_failure = self_contact_ ? respond_to_self(t1, dt, v_half) : std::string();
   // Advance positions; the contact's position correction is not kept as velocity (step 3).
   advance(t1, dt, v_half);
   // Correct: elastic forces at x_{n+1}, membrane damping implicit again (step 4).
@@ -207,7 +207,7 @@ int World::respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict) {
   return response::unresolved_contacts(contact_memory_);
 }
 
-std::string World::respond_to_self(double dt, Vec3s& v) {
+std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
   self_contact_->repel(state_.x, dt, contact_memory_.normal, v);
   // Collision impulses move a few vertices against their neighbours, so strain limiting and collision resolution
   // alternate. Strain limiting leaves alone the direction a vertex was pushed along, by an obstacle or by the
@@ -227,6 +227,16 @@ std::string World::respond_to_self(double dt, Vec3s& v) {
                                 touched, v, contact_memory_.push);
     if (strain.corrected_edges == 0) break;
   }
+  // A collision impulse can push a vertex near an obstacle into it: obstacle contact once more, then the cloth-cloth
+  // pairs of the vertices it moved, which are now held (pushed out of the obstacle only).
+  if (obstacles_.empty()) return {};
+  const Vec3s before = v;
+  respond(t1, dt, {}, v);
+  std::vector<char> moved(system_.vertex_count, 0);
+  bool any = false;
+  for (int i = 0; i < system_.vertex_count; ++i) any = (moved[i] = v[i] != before[i]) || any;
+  if (any && !self_contact_->resolve(state_.x, dt, contact_memory_.normal, v, pressed, why, &moved))
+    return why.empty() ? "cloth-cloth collisions left" : why;
   return {};
 }
 

@@ -80,7 +80,7 @@ class World {
   int respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict);  // returns the vertices left inside
   void advance(double t1, double dt, Vec3s& v);
   /// Cloth-cloth contact on the mid-step velocities; the failure's reason, empty when resolved.
-  std::string respond_to_self(double dt, Vec3s& v);
+  std::string respond_to_self(double t1, double dt, Vec3s& v);
   StepReport judge(const integrate::SolveReport& first, const integrate::SolveReport& second, int unresolved,
                    bool is_strict, const std::string& self_contact_failure) const;
 
