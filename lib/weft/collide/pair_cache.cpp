@@ -31,6 +31,14 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
     left[i] = is_new || !room_[i].contains(now_[i]);
     left_count += left[i];
   }
+  // The boxes of the step per triangle and per edge, for select().
+  const Tris& triangles = bvh_.triangles();
+  const std::vector<Edge>& edges = bvh_.edges();
+  triangle_now_.resize(triangles.size());
+  edge_now_.resize(edges.size());
+  for (size_t f = 0; f < triangles.size(); ++f)
+    triangle_now_[f] = now_[triangles[f][0]].merged(now_[triangles[f][1]]).merged(now_[triangles[f][2]]);
+  for (size_t e = 0; e < edges.size(); ++e) edge_now_[e] = now_[edges[e][0]].merged(now_[edges[e][1]]);
   if (left_count == 0) return;
   room_.resize(n);
   for (size_t i = 0; i < n; ++i)
@@ -103,10 +111,9 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
       if (!state[k]) continue;
       state[k] = 0;
       const Entry& e = entries_[k];
-      const std::array<int, 4>& q = e.quad;
-      const bool overlap = e.is_vertex_face ? now_[q[0]].intersects(now_[q[1]].merged(now_[q[2]]).merged(now_[q[3]]))
-                                            : now_[q[0]].merged(now_[q[1]]).intersects(now_[q[2]].merged(now_[q[3]]));
-      if (!overlap || (skip && skip(q))) continue;
+      const bool overlap = e.is_vertex_face ? now_[e.first].intersects(triangle_now_[e.second])
+                                            : edge_now_[e.first].intersects(edge_now_[e.second]);
+      if (!overlap || (skip && skip(e.quad))) continue;
       state[k] = 2;
       if (e.is_vertex_face ? vertex_face(e.first, e.second) : edge_edge(e.first, e.second)) state[k] = 3;
     }

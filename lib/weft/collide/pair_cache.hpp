@@ -66,6 +66,7 @@ class PairCache {
   std::vector<std::vector<int>> of_vertex_;  ///< per vertex, its entries (dead ones too)
   std::vector<Box3> room_;  ///< per vertex, the box the list was searched with (relative to the mean motion)
   std::vector<Box3> now_;   ///< per vertex, the box of the last cover()
+  std::vector<Box3> triangle_now_, edge_now_;  ///< the same per triangle and per edge
   long long searches_ = 0;
 };
 

@@ -208,6 +208,7 @@ int World::respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict) {
 }
 
 std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
+  const Vec3s start = v;
   self_contact_->repel(state_.x, dt, contact_memory_.normal, v);
   // Collision impulses move a few vertices against their neighbours, so strain limiting and collision resolution
   // alternate. Strain limiting leaves alone the direction a vertex was pushed along, by an obstacle or by the
@@ -218,8 +219,13 @@ std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
   std::string why;
   std::vector<char> touched;  // what the last strain pass moved; only its pairs can collide anew
   for (int round = 0; round < kSelfRounds; ++round) {
+    const Vec3s before = round == 0 ? start : v;
     if (!self_contact_->resolve(state_.x, dt, contact_memory_.normal, v, pressed, why, round == 0 ? nullptr : &touched))
       return why.empty() ? "cloth-cloth collisions left" : why;
+    if (v == before) {
+      if (round == 0) return {};  // no cloth-cloth contact: strain and obstacles are as contact left them
+      break;                      // the last strain pass made no collision
+    }
     if (round + 1 == kSelfRounds) break;
     touched.assign(system_.vertex_count, 0);
     const integrate::StrainReport strain =
