@@ -1,6 +1,7 @@
 #pragma once
-// Cloth-cloth contact for one step (Bridson, Fedkiw, Anderson 2002): proximity repulsions, then rigid impact zones
-// as the failsafe until no pair collides during the step; and the end-of-frame intersection audit.
+// Cloth-cloth contact for one step (Bridson, Fedkiw, Anderson 2002): proximity repulsions, then collision impulses
+// and rigid impact zones as the failsafe until no pair collides during the step; and the end-of-frame
+// intersection audit.
 #include <string>
 #include <vector>
 
