@@ -48,4 +48,4 @@ PY
 done
 # The distance-field build on its own: a 50,000-triangle mesh at 5 mm voxels, half-width 3 (issue 3's figure);
 # the cloth-cloth broad and narrow phase on their own: refit and query time per triangle, CCD time per query.
-if [ $# -eq 0 ]; then echo; scripts/bench_sdf.sh; echo; scripts/bench_collide.sh; fi
+if [ $# -eq 0 ]; then echo; scripts/bench_part.sh sdf; echo; scripts/bench_part.sh collide; fi

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "weft/collide/tree.hpp"
 #include "weft/core/types.hpp"
 
 namespace weft::collide {
@@ -29,19 +30,11 @@ class Bvh {
   static constexpr int kLeafSize = 4;
 
  private:
-  struct Node {
-    Box3 box;
-    int left = -1, right = -1;  ///< children; -1 for a leaf
-    int first = 0, count = 0;   ///< leaf: items order_[first, first + count)
-  };
   void build_tree();
-  int build(int first, int count, const std::vector<Vec3>& centroids);
-  void pairs_within(int node, std::vector<std::pair<int, int>>& out) const;
-  void pairs_between(int a, int b, std::vector<std::pair<int, int>>& out) const;
 
-  std::vector<Box3> boxes_;  ///< per item
-  std::vector<int> order_;   ///< item indices, grouped by leaf
-  std::vector<Node> nodes_;  ///< root at 0
+  std::vector<Box3> boxes_;      ///< per item
+  std::vector<int> order_;       ///< item indices, grouped by leaf
+  std::vector<TreeNode> nodes_;  ///< root at 0
 };
 
 }  // namespace weft::collide

@@ -4,18 +4,16 @@
 #include <cmath>
 
 #include "weft/collide/ccd.hpp"
+#include "weft/collide/pair_impulse.hpp"
 #include "weft/core/closest_point.hpp"
 
 namespace weft::collide {
 namespace {
 
-// A colliding pair at its time of impact: weights alpha (summing to 0) and the unit normal from the second
-// primitive to the first, oriented by the side the first was on at the start; gap0 is the start's signed gap
-// along it.
+// A colliding pair at its time of impact, its normal oriented by the side the first primitive was on at the start;
+// gap0 is the start's signed gap along it.
 struct Contact {
-  std::array<int, 4> vertex;
-  std::array<double, 4> alpha;
-  Vec3 normal;
+  PairFrame frame;
   double gap0 = 0.0;
 };
 
@@ -36,29 +34,29 @@ bool contact_at_impact(const Vec3s& x, const Vec3s& v, double dt, const std::arr
   Vec3 n;
   if (is_vertex_face) {
     const TrianglePoint p = closest_point_on_triangle(at[0], at[1], at[2], at[3]);
-    c.alpha = {1.0, -p.barycentric[0], -p.barycentric[1], -p.barycentric[2]};
+    c.frame.alpha = {1.0, -p.barycentric[0], -p.barycentric[1], -p.barycentric[2]};
     n = (at[2] - at[1]).cross(at[3] - at[1]);
   } else {
     const SegmentPoints s = closest_points_on_segments(at[0], at[1], at[2], at[3]);
-    c.alpha = {1.0 - s.s, s.s, -(1.0 - s.u), -s.u};
+    c.frame.alpha = {1.0 - s.s, s.s, -(1.0 - s.u), -s.u};
     n = (at[1] - at[0]).cross(at[3] - at[2]);
     if (n.norm() <= 1e-12 * (at[1] - at[0]).norm() * (at[3] - at[2]).norm()) {  // parallel: the gap's direction
       n = Vec3::Zero();
-      for (int k = 0; k < 4; ++k) n += c.alpha[k] * a[k];
+      for (int k = 0; k < 4; ++k) n += c.frame.alpha[k] * a[k];
     }
   }
   if (!(n.norm() > 0.0)) return false;
   n.normalize();
   Vec3 gap = Vec3::Zero(), rel = Vec3::Zero();
   for (int k = 0; k < 4; ++k) {
-    gap += c.alpha[k] * a[k];
-    rel += c.alpha[k] * v[q[k]];
+    gap += c.frame.alpha[k] * a[k];
+    rel += c.frame.alpha[k] * v[q[k]];
   }
   // The first primitive was on the side the start's gap says; at zero gap, the side it came from.
   const double side = gap.dot(n) != 0.0 ? gap.dot(n) : -rel.dot(n);
-  c.normal = side >= 0.0 ? n : Vec3(-n);
-  c.gap0 = gap.dot(c.normal);
-  c.vertex = q;
+  c.frame.normal = side >= 0.0 ? n : Vec3(-n);
+  c.gap0 = gap.dot(c.frame.normal);
+  c.frame.vertex = q;
   return true;
 }
 
@@ -73,30 +71,15 @@ int apply_collision_impulses(const MeshBvh& bvh, const StepCollisions& found, co
   const auto resolve = [&](const std::array<int, 4>& q, bool is_vertex_face) {
     Contact c;
     if (!contact_at_impact(x, v, dt, q, is_vertex_face, c)) return;
-    Vec3 rel = Vec3::Zero();
-    double weight = 0.0;
-    std::array<double, 4> inv_mass{};
-    for (int k = 0; k < 4; ++k) {
-      inv_mass[k] = mass[q[k]] > 0.0 ? 1.0 / mass[q[k]] : 0.0;
-      if (!held.empty() && (c.alpha[k] * c.normal).dot(held[q[k]]) < 0.0) inv_mass[k] = 0.0;
-      rel += c.alpha[k] * v[q[k]];
-      weight += c.alpha[k] * c.alpha[k] * inv_mass[k];
-    }
-    const double rel_n = rel.dot(c.normal);
+    const PairMotion m = pair_motion(c.frame, mass, held, v);
     // The normal velocity that ends the step at the separation, to first order in the motion.
     const double wanted = (settings.separation - c.gap0) / dt;
-    if (weight <= 0.0 || rel_n >= wanted) return;
-    const double push = wanted - rel_n;
-    const Vec3 rel_t = rel - rel_n * c.normal;
-    const double t_norm = rel_t.norm();
-    const double keep = t_norm > 0.0 ? std::max(1.0 - settings.friction * push / t_norm, 0.0) : 1.0;
-    const Vec3 change = push * c.normal - (1.0 - keep) * rel_t;  // of the relative velocity
-    for (int k = 0; k < 4; ++k) {
-      if (inv_mass[k] == 0.0 || c.alpha[k] == 0.0) continue;
-      v[q[k]] += (c.alpha[k] * inv_mass[k] / weight) * change;
-      changed[q[k]] = 1;
-      if (pressed[q[k]] == Vec3::Zero()) pressed[q[k]] = c.alpha[k] > 0.0 ? c.normal : Vec3(-c.normal);
-    }
+    if (m.weight <= 0.0 || m.rel_n >= wanted) return;
+    const double push = wanted - m.rel_n;
+    apply_pair_change(c.frame, m, push, push, settings.friction, v, changed);
+    for (int k = 0; k < 4; ++k)
+      if (m.inv_mass[k] > 0.0 && c.frame.alpha[k] != 0.0 && pressed[q[k]] == Vec3::Zero())
+        pressed[q[k]] = c.frame.alpha[k] > 0.0 ? c.frame.normal : Vec3(-c.frame.normal);
     ++applied;
   };
   for (const auto& [p, f] : found.vertex_face) resolve({p, triangles[f][0], triangles[f][1], triangles[f][2]}, true);

@@ -3,7 +3,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <numeric>
 
 namespace weft::collide {
 namespace {
@@ -31,10 +30,7 @@ MeshBvh::MeshBvh(Tris triangles, const Vec3s& x) : triangles_(std::move(triangle
   const int n = static_cast<int>(triangles_.size());
   std::vector<Vec3> centroids(n);
   for (int f = 0; f < n; ++f) centroids[f] = (x[triangles_[f][0]] + x[triangles_[f][1]] + x[triangles_[f][2]]) / 3.0;
-  order_.resize(n);
-  std::iota(order_.begin(), order_.end(), 0);
-  nodes_.reserve(2 * (n / kLeafSize + 1));
-  if (n > 0) build(0, n, centroids);
+  nodes_ = build_tree(centroids, kLeafSize, order_);
   // Per-triangle data is kept in tree order (slots), so a leaf's triangles sit side by side in memory.
   slot_triangles_.resize(n);
   for (int k = 0; k < n; ++k) slot_triangles_[k] = triangles_[order_[k]];
@@ -65,31 +61,6 @@ MeshBvh::MeshBvh(Tris triangles, const Vec3s& x) : triangles_(std::move(triangle
   refit(x, 0.0);
 }
 
-int MeshBvh::build(int first, int count, const std::vector<Vec3>& centroids) {
-  const int index = static_cast<int>(nodes_.size());
-  nodes_.emplace_back();
-  if (count <= kLeafSize) {
-    nodes_[index].first = first;
-    nodes_[index].count = count;
-    return index;
-  }
-  Box3 spread;
-  for (int k = first; k < first + count; ++k) spread.extend(centroids[order_[k]]);
-  // Median split along the widest spread of centroids; ties broken by index, so the tree is deterministic.
-  int axis = 0;
-  spread.sizes().maxCoeff(&axis);
-  const int half = count / 2;
-  std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
-                   [&](int a, int b) {
-                     return centroids[a][axis] != centroids[b][axis] ? centroids[a][axis] < centroids[b][axis] : a < b;
-                   });
-  const int left = build(first, half, centroids);
-  const int right = build(first + half, count - half, centroids);
-  nodes_[index].left = left;
-  nodes_[index].right = right;
-  return index;
-}
-
 void MeshBvh::refit(const Vec3s& x, double pad) {
   for (size_t v = 0; v < x.size(); ++v) vertex_box_[v] = Box3(x[v].array() - pad, x[v].array() + pad);
   refit_nodes();
@@ -112,26 +83,17 @@ void MeshBvh::refit_nodes() {
     const Tri& t = slot_triangles_[f];
     triangle_box_[f] = vertex_box_[t[0]].merged(vertex_box_[t[1]]).merged(vertex_box_[t[2]]);
   }
-  for (int i = static_cast<int>(nodes_.size()) - 1; i >= 0; --i) {  // children first (pre-order)
-    Node& n = nodes_[i];
-    if (n.left >= 0) {
-      n.box = nodes_[n.left].box.merged(nodes_[n.right].box);
-      continue;
-    }
-    n.box = Box3();
-    for (int k = n.first; k < n.first + n.count; ++k) n.box.extend(triangle_box_[k]);
-  }
+  fit_boxes(triangle_box_, nodes_);
 }
 
-// One task's traversal: node pairs, then triangle pairs, then the features each triangle owns. Triangles are
+// One task's triangle pairs (from run_task), then the features each triangle owns. Triangles are
 // named by slot (position in tree order); the result names them by index.
 struct MeshBvh::Visit {
   const MeshBvh& bvh;
   const PairTest& vertex_face;
   const PairTest& edge_edge;
   const std::vector<char>* vertex_dirty;  // null: every pair; else only pairs with a dirty vertex
-  const std::vector<char>& slot_dirty;    // per slot and per node: holds a dirty vertex
-  const std::vector<char>& node_dirty;
+  const std::vector<char>& slot_dirty;    // per slot: holds a dirty vertex
   FeaturePairs out;
 
   bool is_dirty(std::initializer_list<int> vertices) const {
@@ -174,37 +136,6 @@ struct MeshBvh::Visit {
       }
     }
   }
-
-  void between(int a, int b) {
-    const Node &na = bvh.nodes_[a], &nb = bvh.nodes_[b];
-    if ((vertex_dirty && !node_dirty[a] && !node_dirty[b]) || !na.box.intersects(nb.box)) return;
-    if (na.left < 0 && nb.left < 0) {
-      for (int i = na.first; i < na.first + na.count; ++i)
-        for (int j = nb.first; j < nb.first + nb.count; ++j) triangles(i, j);
-      return;
-    }
-    // Descend into the larger box (a leaf never splits).
-    if (nb.left < 0 || (na.left >= 0 && na.box.volume() >= nb.box.volume())) {
-      between(na.left, b);
-      between(na.right, b);
-    } else {
-      between(a, nb.left);
-      between(a, nb.right);
-    }
-  }
-
-  void within(int node) {
-    const Node& n = bvh.nodes_[node];
-    if (vertex_dirty && !node_dirty[node]) return;
-    if (n.left < 0) {
-      for (int i = n.first; i < n.first + n.count; ++i)
-        for (int j = i + 1; j < n.first + n.count; ++j) triangles(i, j);
-      return;
-    }
-    within(n.left);
-    within(n.right);
-    between(n.left, n.right);
-  }
 };
 
 FeaturePairs MeshBvh::pairs(const PairTest& vertex_face, const PairTest& edge_edge,
@@ -219,7 +150,7 @@ FeaturePairs MeshBvh::pairs(const PairTest& vertex_face, const PairTest& edge_ed
     }
     node_dirty.resize(nodes_.size());
     for (int i = static_cast<int>(nodes_.size()) - 1; i >= 0; --i) {
-      const Node& n = nodes_[i];
+      const TreeNode& n = nodes_[i];
       if (n.left >= 0) {
         node_dirty[i] = node_dirty[n.left] || node_dirty[n.right];
         continue;
@@ -227,30 +158,12 @@ FeaturePairs MeshBvh::pairs(const PairTest& vertex_face, const PairTest& edge_ed
       for (int k = n.first; k < n.first + n.count; ++k) node_dirty[i] = node_dirty[i] || slot_dirty[k];
     }
   }
-  // Independent tasks a few levels down: (a, b) for the pairs between two subtrees, (a, a) for those within one.
-  std::vector<std::pair<int, int>> tasks;
-  std::vector<int> frontier = {0};
-  for (int level = 0; level < 6; ++level) {
-    std::vector<int> next;
-    for (int node : frontier) {
-      const Node& n = nodes_[node];
-      if (n.left < 0) {
-        tasks.emplace_back(node, node);
-        continue;
-      }
-      tasks.emplace_back(n.left, n.right);
-      next.push_back(n.left);
-      next.push_back(n.right);
-    }
-    frontier = std::move(next);
-  }
-  for (int node : frontier) tasks.emplace_back(node, node);
-  std::vector<Visit> visits(tasks.size(), Visit{*this, vertex_face, edge_edge, dirty, slot_dirty, node_dirty, {}});
+  const std::vector<std::pair<int, int>> tasks = traversal_tasks(nodes_);
+  std::vector<Visit> visits(tasks.size(), Visit{*this, vertex_face, edge_edge, dirty, slot_dirty, {}});
+  // Without `dirty` nothing is pruned; with it, node pairs that hold no dirty vertex are.
+  const auto skip = [&](int a, int b) { return dirty && !node_dirty[a] && !node_dirty[b]; };
   tbb::parallel_for(size_t(0), tasks.size(), [&](size_t t) {
-    if (tasks[t].first == tasks[t].second)
-      visits[t].within(tasks[t].first);
-    else
-      visits[t].between(tasks[t].first, tasks[t].second);
+    run_task(nodes_, tasks[t], skip, [&](int i, int j) { visits[t].triangles(i, j); });
   });
   FeaturePairs all;
   for (const Visit& v : visits) {

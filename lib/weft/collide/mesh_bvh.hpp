@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "weft/collide/tree.hpp"
 #include "weft/core/types.hpp"
 
 namespace weft::collide {
@@ -54,13 +55,7 @@ class MeshBvh {
   static constexpr int kLeafSize = 4;  ///< triangles per leaf at most
 
  private:
-  struct Node {
-    Box3 box;
-    int left = -1, right = -1;  ///< children; -1 for a leaf
-    int first = 0, count = 0;   ///< leaf: triangles order_[first, first + count)
-  };
   struct Visit;
-  int build(int first, int count, const std::vector<Vec3>& centroids);
   void refit_nodes();
 
   Tris triangles_;  ///< by index, as given
@@ -73,7 +68,7 @@ class MeshBvh {
   std::vector<Box3> triangle_box_;
   // Per vertex and per edge:
   std::vector<Box3> vertex_box_, edge_box_;
-  std::vector<Node> nodes_;  ///< pre-order: a child's index is larger than its parent's
+  std::vector<TreeNode> nodes_;  ///< pre-order: a child's index is larger than its parent's
 };
 
 }  // namespace weft::collide

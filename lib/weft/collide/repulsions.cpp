@@ -4,17 +4,15 @@
 #include <array>
 #include <cmath>
 
+#include "weft/collide/pair_impulse.hpp"
 #include "weft/core/closest_point.hpp"
 
 namespace weft::collide {
 namespace {
 
-// A close pair: four vertices with weights alpha (summing to 0, so the impulse is equal and opposite) and the
-// unit normal from the second primitive to the first.
+// A pair closer than the thickness.
 struct Pair {
-  std::array<int, 4> vertex;
-  std::array<double, 4> alpha;
-  Vec3 normal;
+  PairFrame frame;
   double distance;
   bool is_vertex_face;
 };
@@ -52,9 +50,7 @@ std::vector<Pair> close_pairs(const PairCache& cache, const Vec3s& x, double h) 
     const TrianglePoint c = face_point(p, f);
     const Vec3 face = unit_or((x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]), Vec3::UnitY());
     const Vec3 n = unit_or(x[p] - c.point, (x[p] - c.point).dot(face) >= 0.0 ? face : Vec3(-face));
-    pairs.push_back({{p, t[0], t[1], t[2]},
-                     {1.0, -c.barycentric[0], -c.barycentric[1], -c.barycentric[2]},
-                     n,
+    pairs.push_back({{{p, t[0], t[1], t[2]}, {1.0, -c.barycentric[0], -c.barycentric[1], -c.barycentric[2]}, n},
                      (x[p] - c.point).norm(),
                      true});
   }
@@ -63,7 +59,7 @@ std::vector<Pair> close_pairs(const PairCache& cache, const Vec3s& x, double h) 
     const SegmentPoints s = edge_points(i, j);
     const Vec3 gap = segment_gap(x, a, b, s);
     const Vec3 n = unit_or(gap, unit_or((x[a[1]] - x[a[0]]).cross(x[b[1]] - x[b[0]]), Vec3::UnitY()));
-    pairs.push_back({{a[0], a[1], b[0], b[1]}, {1.0 - s.s, s.s, -(1.0 - s.u), -s.u}, n, gap.norm(), false});
+    pairs.push_back({{{a[0], a[1], b[0], b[1]}, {1.0 - s.s, s.s, -(1.0 - s.u), -s.u}, n}, gap.norm(), false});
   }
   return pairs;
 }
@@ -78,35 +74,16 @@ RepulsionReport apply_repulsions(const PairCache& cache, const Vec3s& x, const s
   if (!(h > 0.0)) return report;
   const std::vector<Pair> pairs = close_pairs(cache, x, h);
   for (const Pair& p : pairs) {
-    Vec3 rel = Vec3::Zero();
-    double weight = 0.0;  // sum alpha^2 / m: the pair's inverse effective mass
-    std::array<double, 4> inv_mass{};
-    for (int j = 0; j < 4; ++j) {
-      inv_mass[j] = mass[p.vertex[j]] > 0.0 ? 1.0 / mass[p.vertex[j]] : 0.0;
-      // One-sided for a vertex held by an obstacle: it may be pushed out (the upper of two layers resting on the
-      // ground) but not in.
-      if (!held.empty() && (p.alpha[j] * p.normal).dot(held[p.vertex[j]]) < 0.0) inv_mass[j] = 0.0;
-      rel += p.alpha[j] * v[p.vertex[j]];
-      weight += p.alpha[j] * p.alpha[j] * inv_mass[j];
-    }
-    if (weight <= 0.0) continue;
-    const double rel_n = rel.dot(p.normal);
+    const PairMotion m = pair_motion(p.frame, mass, held, v);
+    if (m.weight <= 0.0) continue;
     // Inelastic: end the approach. Spring: k d dt of impulse, at most what separates by 10% of the overlap d per
-    // step (Bridson et al. 2002, Sec. 7.2).
-    const double stop = std::max(0.0, -rel_n);
-    const double overlap = h - p.distance, after = rel_n + stop;
+    // step (Bridson et al. 2002, Sec. 7.2). Friction acts on the inelastic part.
+    const double stop = std::max(0.0, -m.rel_n);
+    const double overlap = h - p.distance, after = m.rel_n + stop;
     const double spring = after < 0.1 * overlap / dt
-                              ? std::min(dt * settings.stiffness * overlap * weight, 0.1 * overlap / dt - after)
+                              ? std::min(dt * settings.stiffness * overlap * m.weight, 0.1 * overlap / dt - after)
                               : 0.0;
-    // Seed equation 3.12 on the inelastic part, for the relative tangential velocity.
-    const Vec3 rel_t = rel - rel_n * p.normal;
-    const double t_norm = rel_t.norm();
-    const double keep = t_norm > 0.0 ? std::max(1.0 - settings.friction * stop / t_norm, 0.0) : 1.0;
-    const Vec3 change = (stop + spring) * p.normal - (1.0 - keep) * rel_t;  // of the relative velocity
-    for (int j = 0; j < 4; ++j) {
-      v[p.vertex[j]] += (p.alpha[j] * inv_mass[j] / weight) * change;
-      if (inv_mass[j] > 0.0 && p.alpha[j] != 0.0 && change != Vec3::Zero()) changed[p.vertex[j]] = 1;
-    }
+    apply_pair_change(p.frame, m, stop + spring, stop, settings.friction, v, changed);
     ++(p.is_vertex_face ? report.vertex_face : report.edge_edge);
   }
   return report;

@@ -1,5 +1,5 @@
 // Benchmark of MeshSdf (not a test): build time of closed spheres of 20k-80k triangles at 5 mm voxels with 1 and
-// 2 TBB threads, and the time per query. Run through scripts/bench_sdf.sh.
+// 2 TBB threads, and the time per query. Run through scripts/bench_part.sh sdf.
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>

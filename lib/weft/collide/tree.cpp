@@ -1,0 +1,80 @@
+#include "weft/collide/tree.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace weft::collide {
+namespace {
+
+int split(int first, int count, int leaf_size, const std::vector<Vec3>& centroids, std::vector<int>& order,
+          std::vector<TreeNode>& nodes) {
+  const int index = static_cast<int>(nodes.size());
+  nodes.emplace_back();
+  if (count <= leaf_size) {
+    nodes[index].first = first;
+    nodes[index].count = count;
+    return index;
+  }
+  Box3 spread;
+  for (int k = first; k < first + count; ++k) spread.extend(centroids[order[k]]);
+  int axis = 0;
+  spread.sizes().maxCoeff(&axis);
+  const int half = count / 2;
+  std::nth_element(order.begin() + first, order.begin() + first + half, order.begin() + first + count,
+                   [&](int a, int b) {
+                     return centroids[a][axis] != centroids[b][axis] ? centroids[a][axis] < centroids[b][axis] : a < b;
+                   });
+  const int left = split(first, half, leaf_size, centroids, order, nodes);
+  const int right = split(first + half, count - half, leaf_size, centroids, order, nodes);
+  nodes[index].left = left;
+  nodes[index].right = right;
+  return index;
+}
+
+}  // namespace
+
+std::vector<TreeNode> build_tree(const std::vector<Vec3>& centroids, int leaf_size, std::vector<int>& order) {
+  const int n = static_cast<int>(centroids.size());
+  order.resize(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<TreeNode> nodes;
+  nodes.reserve(2 * (n / leaf_size + 1));
+  if (n > 0) split(0, n, leaf_size, centroids, order, nodes);
+  return nodes;
+}
+
+void fit_boxes(const std::vector<Box3>& by_position, std::vector<TreeNode>& nodes) {
+  for (int i = static_cast<int>(nodes.size()) - 1; i >= 0; --i) {  // children first (pre-order)
+    TreeNode& n = nodes[i];
+    if (n.left >= 0) {
+      n.box = nodes[n.left].box.merged(nodes[n.right].box);
+      continue;
+    }
+    n.box = Box3();
+    for (int k = n.first; k < n.first + n.count; ++k) n.box.extend(by_position[k]);
+  }
+}
+
+std::vector<std::pair<int, int>> traversal_tasks(const std::vector<TreeNode>& nodes) {
+  std::vector<std::pair<int, int>> tasks;
+  if (nodes.empty()) return tasks;
+  std::vector<int> frontier = {0};
+  for (int level = 0; level < 6; ++level) {
+    std::vector<int> next;
+    for (int node : frontier) {
+      const TreeNode& n = nodes[node];
+      if (n.left < 0) {
+        tasks.emplace_back(node, node);
+        continue;
+      }
+      tasks.emplace_back(n.left, n.right);
+      next.push_back(n.left);
+      next.push_back(n.right);
+    }
+    frontier = std::move(next);
+  }
+  for (int node : frontier) tasks.emplace_back(node, node);
+  return tasks;
+}
+
+}  // namespace weft::collide

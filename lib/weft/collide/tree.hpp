@@ -1,0 +1,73 @@
+#pragma once
+// The tree shared by the hierarchies of bvh.hpp and mesh_bvh.hpp: median splits of item centroids, node boxes
+// fitted bottom-up, and the split of a self-traversal into independent parallel tasks.
+#include <utility>
+#include <vector>
+
+#include "weft/core/types.hpp"
+
+namespace weft::collide {
+
+struct TreeNode {
+  Box3 box;
+  int left = -1, right = -1;  ///< children; -1 for a leaf
+  int first = 0, count = 0;   ///< leaf: items at tree positions [first, first + count)
+};
+
+/// Nodes in pre-order (a child's index is larger than its parent's), splitting at the median of the centroids along
+/// their widest spread, ties broken by index (deterministic), at most `leaf_size` items per leaf. `order` gets the
+/// item at each tree position. Boxes are left empty: see fit_boxes.
+std::vector<TreeNode> build_tree(const std::vector<Vec3>& centroids, int leaf_size, std::vector<int>& order);
+
+/// Node boxes from the box of the item at each tree position, children first.
+void fit_boxes(const std::vector<Box3>& by_position, std::vector<TreeNode>& nodes);
+
+/// A self-traversal cut a few levels down into independent tasks: (a, b) for the pairs between two subtrees, (a, a)
+/// for the pairs within one. Their union is every pair of the tree, each once.
+std::vector<std::pair<int, int>> traversal_tasks(const std::vector<TreeNode>& nodes);
+
+/// Runs one task of traversal_tasks: calls visit(i, j) for every pair of tree positions of two overlapping leaves
+/// (i < j within one leaf). `skip(a, b)` prunes a pair of nodes (a == b: a node with itself) before its boxes are
+/// compared. Between two nodes the larger box is split first (a leaf never splits).
+template <class Skip, class Visit>
+void run_task(const std::vector<TreeNode>& nodes, const std::pair<int, int>& task, const Skip& skip,
+              const Visit& visit) {
+  struct Walk {
+    const std::vector<TreeNode>& nodes;
+    const Skip& skip;
+    const Visit& visit;
+    void between(int a, int b) const {
+      const TreeNode &na = nodes[a], &nb = nodes[b];
+      if (skip(a, b) || !na.box.intersects(nb.box)) return;
+      if (na.left < 0 && nb.left < 0) {
+        for (int i = na.first; i < na.first + na.count; ++i)
+          for (int j = nb.first; j < nb.first + nb.count; ++j) visit(i, j);
+      } else if (nb.left < 0 || (na.left >= 0 && na.box.volume() >= nb.box.volume())) {
+        between(na.left, b);
+        between(na.right, b);
+      } else {
+        between(a, nb.left);
+        between(a, nb.right);
+      }
+    }
+    void within(int node) const {
+      const TreeNode& n = nodes[node];
+      if (skip(node, node)) return;
+      if (n.left < 0) {
+        for (int i = n.first; i < n.first + n.count; ++i)
+          for (int j = i + 1; j < n.first + n.count; ++j) visit(i, j);
+        return;
+      }
+      within(n.left);
+      within(n.right);
+      between(n.left, n.right);
+    }
+  };
+  const Walk walk{nodes, skip, visit};
+  if (task.first == task.second)
+    walk.within(task.first);
+  else
+    walk.between(task.first, task.second);
+}
+
+}  // namespace weft::collide
