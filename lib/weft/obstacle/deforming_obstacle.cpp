@@ -8,6 +8,7 @@
 
 #include "weft/core/check.hpp"
 #include "weft/core/closest_point.hpp"
+#include "weft/obstacle/surface_binding.hpp"
 #include "weft/scene/mesh_topology.hpp"
 
 namespace weft::obstacle {
@@ -173,6 +174,24 @@ Sample DeformingObstacle::sample(const Vec3& x, double t) const {
   const weft::TrianglePoint c = weft::closest_point_on_triangle(x, corner[0], corner[1], corner[2]);
   out.velocity = c.barycentric[0] * velocity[0] + c.barycentric[1] * velocity[1] + c.barycentric[2] * velocity[2];
   return out;
+}
+
+Vec3s DeformingObstacle::surface_at(double t) const {
+  const Slot& s0 = *slots_[0];
+  const Slot& s1 = *slots_[1];
+  WEFT_CHECK(s0.k >= 0 && s1.k == s0.k + 1);
+  const double a = std::clamp(t / settings_.sample_interval - s0.k, 0.0, 1.0);
+  Vec3s x(s0.x.size());
+  for (size_t v = 0; v < x.size(); ++v) x[v] = (1.0 - a) * s0.x[v] + a * s1.x[v];
+  return x;
+}
+
+std::vector<Binding> DeformingObstacle::bind(const Vec3s& x, double t) const {
+  return bind_to_mesh(triangles_, surface_at(t), x);
+}
+
+Vec3s DeformingObstacle::bound_points(const std::vector<Binding>& bindings, double t) const {
+  return mesh_bound_points(triangles_, surface_at(t), bindings);
 }
 
 double DeformingObstacle::max_speed(const Box3& reach, double t0, double /*t1*/) const {

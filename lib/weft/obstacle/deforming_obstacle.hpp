@@ -48,6 +48,9 @@ class DeformingObstacle final : public Obstacle {
   /// The largest vertex speed, (x_k+1 - x_k) / h, of the parts near `reach`; needs prepare() for [t0, t1].
   double max_speed(const Box3& reach, double t0, double t1) const override;
   FieldStats take_field_stats() override;
+  /// To the surface the fields see at t (the two samples blended, as sample() does); t in the prepared interval.
+  std::vector<Binding> bind(const Vec3s& x, double t) const override;
+  Vec3s bound_points(const std::vector<Binding>& bindings, double t) const override;
 
   /// Connected components of the mesh.
   int part_count() const { return static_cast<int>(parts_.size()); }
@@ -73,6 +76,7 @@ class DeformingObstacle final : public Obstacle {
   long sample_index(double t) const;
   void ensure(int slot, long k, const Box3& reach);
   Nearest nearest(const Slot& slot, const Vec3& x) const;
+  Vec3s surface_at(double t) const;  ///< vertex positions blended between the prepared samples
 
   std::string name_;
   Tris triangles_;

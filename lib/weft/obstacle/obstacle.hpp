@@ -25,6 +25,15 @@ struct FieldStats {
   bool has_field = false;      ///< false for analytic shapes: nothing to report
 };
 
+/// Where a point rides on a body (pins on obstacles, sticky zones). A rigid body carries the point's own local
+/// coordinates; a deforming mesh carries the closest point of the nearest triangle (barycentric coordinates) and
+/// the offset from it in that triangle's frame, so the point follows the surface as it moves and deforms.
+struct Binding {
+  int triangle = -1;                ///< deforming mesh: the triangle; -1: rigid body
+  Vec3 barycentric = Vec3::Zero();  ///< on `triangle`
+  Vec3 local = Vec3::Zero();        ///< rigid: body coordinates (m); mesh: offset along (edge, in-plane, normal), m
+};
+
 class Obstacle {
  public:
   virtual ~Obstacle() = default;
@@ -39,6 +48,10 @@ class Obstacle {
   /// An upper bound of the speed (m/s) of the obstacle's surface points inside `reach` during [t0, t1]: the
   /// stepper limits dt so that the body moves at most the step displacement bound per step (no tunnelling).
   virtual double max_speed(const Box3& reach, double t0, double t1) const = 0;
+  /// Binds world points x (m) to the body as it is at time t (s).
+  virtual std::vector<Binding> bind(const Vec3s& x, double t) const = 0;
+  /// World positions (m) at time t (s) of bound points; exactly x at the time of binding.
+  virtual Vec3s bound_points(const std::vector<Binding>& bindings, double t) const = 0;
   /// Builds since the last call and what is held now; analytic shapes report nothing.
   virtual FieldStats take_field_stats() { return {}; }
 };

@@ -108,4 +108,18 @@ double RigidMotion::max_speed(const Box3& reach, double t0, double t1) const {
   return speed;
 }
 
+std::vector<Binding> RigidMotion::bind(const Vec3s& x, double t) const {
+  const Pose p = pose(t);
+  std::vector<Binding> out(x.size());
+  for (size_t i = 0; i < x.size(); ++i) out[i].local = p.apply_inverse(x[i]);
+  return out;
+}
+
+Vec3s RigidMotion::bound_points(const std::vector<Binding>& bindings, double t) const {
+  const Pose p = pose(t);
+  Vec3s out(bindings.size());
+  for (size_t i = 0; i < bindings.size(); ++i) out[i] = p.apply(bindings[i].local);
+  return out;
+}
+
 }  // namespace weft::obstacle

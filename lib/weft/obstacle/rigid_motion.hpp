@@ -4,6 +4,7 @@
 
 #include "weft/core/transform.hpp"
 #include "weft/core/types.hpp"
+#include "weft/obstacle/obstacle.hpp"
 #include "weft/scene/scene.hpp"
 
 namespace weft::obstacle {
@@ -46,6 +47,10 @@ class RigidMotion {
   /// segment the velocity is affine in (x - c(t)) with c(t) linear, so |v| is convex there and its maximum is at a
   /// corner of the box at one end of the segment's part of [t0, t1].
   double max_speed(const Box3& reach, double t0, double t1) const;
+  /// Binds world points x (m) at time t (s) to the body: their local coordinates.
+  std::vector<Binding> bind(const Vec3s& x, double t) const;
+  /// Where bound points are at time t (s), m.
+  Vec3s bound_points(const std::vector<Binding>& bindings, double t) const;
 
  private:
   /// Where t falls: the segment index k (t_k <= t < t_{k+1}) and s = (t - t_k) / (t_{k+1} - t_k) in [0, 1);

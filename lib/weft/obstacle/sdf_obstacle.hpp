@@ -28,6 +28,9 @@ class SdfObstacle final : public Obstacle {
   const std::string& name() const override { return name_; }
   /// The motion's largest speed inside `reach` during [t0, t1], m/s.
   double max_speed(const Box3& reach, double t0, double t1) const override { return motion_.max_speed(reach, t0, t1); }
+  /// Local coordinates: the points move with the body.
+  std::vector<Binding> bind(const Vec3s& x, double t) const override { return motion_.bind(x, t); }
+  Vec3s bound_points(const std::vector<Binding>& b, double t) const override { return motion_.bound_points(b, t); }
   /// The build on the first call (the field is built once), and the voxels held.
   FieldStats take_field_stats() override;
   /// The field, local coordinates.

@@ -13,6 +13,7 @@ TriangleMesh make_grid(double sx, double sz, int nx, int nz) {
   mesh.positions.reserve(static_cast<std::size_t>(nx) * nz);
   for (int j = 0; j < nz; ++j) {
     for (int i = 0; i < nx; ++i) {
+      mesh.uvs.emplace_back(static_cast<int>(mesh.positions.size()), Vec2(double(i) / (nx - 1), double(j) / (nz - 1)));
       mesh.positions.emplace_back(-0.5 * sx + i * sx / (nx - 1), 0.0, -0.5 * sz + j * sz / (nz - 1));
     }
   }

@@ -12,6 +12,8 @@
 #include "weft/scene/read_cloth.hpp"
 #include "weft/scene/read_name.hpp"
 #include "weft/scene/read_obstacle.hpp"
+#include "weft/scene/read_selection.hpp"
+#include "weft/scene/read_sticky.hpp"
 
 namespace weft::scene {
 
@@ -124,7 +126,8 @@ Scene load_scene(const std::string& path) {
 
 Scene load_scene_text(const std::string& text, const std::string& path, const std::string& base_dir) {
   const Document doc(text, path, base_dir);
-  ObjectReader root(doc, doc.root(), "", {"version", "frames", "gravity", "solver", "cloths", "obstacles", "output"});
+  ObjectReader root(doc, doc.root(), "",
+                    {"version", "frames", "gravity", "solver", "cloths", "obstacles", "sticky_zones", "output"});
   Scene scene;
   scene.path = path;
   if (const nlohmann::json* version = root.find("version")) {
@@ -138,6 +141,9 @@ Scene load_scene_text(const std::string& text, const std::string& path, const st
   scene.solver = read_solver(root);
   scene.cloths = read_cloths(root);
   scene.obstacles = read_obstacles(root, scene.frames, scene.warnings);
+  for (Cloth& cloth : scene.cloths)
+    for (Pin& pin : cloth.pins) detail::resolve_target(doc, scene.obstacles, pin.target);
+  scene.sticky_zones = detail::read_sticky_zones(root, scene, scene.warnings);
   scene.output = read_output(root, path);
   root.finish();
   return scene;

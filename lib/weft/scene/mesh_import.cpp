@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "weft/core/error.hpp"
@@ -50,6 +51,7 @@ TriangleMesh import_mesh(const std::string& path) {
   // and separate meshes never share vertices, but the cloth must be connected wherever positions coincide.
   TriangleMesh mesh;
   std::map<std::array<double, 3>, int> index_of_position;
+  std::set<std::pair<int, std::array<double, 2>>> uv_of_vertex;  // a welded vertex keeps every UV it had
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* part = scene->mMeshes[m];
     std::vector<int> welded(part->mNumVertices);
@@ -61,6 +63,10 @@ TriangleMesh import_mesh(const std::string& path) {
                                                       static_cast<int>(mesh.positions.size()));
       if (inserted.second) mesh.positions.push_back(x);
       welded[v] = inserted.first->second;
+      if (part->HasTextureCoords(0)) {
+        const aiVector3D& uv = part->mTextureCoords[0][v];
+        uv_of_vertex.emplace(welded[v], std::array<double, 2>{uv.x, uv.y});
+      }
     }
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
       const aiFace& face = part->mFaces[f];
@@ -77,6 +83,7 @@ TriangleMesh import_mesh(const std::string& path) {
     }
   }
   if (mesh.triangles.empty()) throw InputError("the file contains no triangles");
+  for (const auto& [v, uv] : uv_of_vertex) mesh.uvs.emplace_back(v, Vec2(uv[0], uv[1]));
 
   std::vector<bool> is_used(mesh.positions.size(), false);
   for (const Tri& t : mesh.triangles) {

@@ -12,6 +12,7 @@
 #include "weft/scene/read_mesh_file.hpp"
 #include "weft/scene/read_name.hpp"
 #include "weft/scene/read_placement.hpp"
+#include "weft/scene/read_selection.hpp"
 
 namespace weft::scene::detail {
 
@@ -35,37 +36,6 @@ TriangleMesh read_grid(ObjectReader& mesh, std::string& source) {
   return make_grid(size[0], size[1], n[0], n[1]);
 }
 
-std::vector<int> read_pin_box(ObjectReader& pin, const Vec3s& positions) {
-  const Document& doc = pin.document();
-  ObjectReader box = pin.object("box", {"min", "max"});
-  const Vec3 lo = read_vec3(doc, box.require("min"), box.pointer_of("min"));
-  const Vec3 hi = read_vec3(doc, box.require("max"), box.pointer_of("max"));
-  box.finish();
-  if ((lo.array() > hi.array()).any()) {
-    doc.fail_expected(box.pointer_of("max"), box.require("max"),
-                      "a corner >= min " + format_vec3(lo) + " in every coordinate");
-  }
-  std::vector<int> vertices;
-  for (std::size_t v = 0; v < positions.size(); ++v) {
-    if ((positions[v].array() >= lo.array()).all() && (positions[v].array() <= hi.array()).all()) {
-      vertices.push_back(static_cast<int>(v));
-    }
-  }
-  return vertices;
-}
-
-std::vector<int> read_pin_vertices(ObjectReader& pin, int vertex_count) {
-  const Document& doc = pin.document();
-  const std::string pointer = pin.pointer_of("vertices");
-  const nlohmann::json& list = read_array(doc, pin.require("vertices"), pointer, "vertex indices");
-  std::vector<int> vertices;
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    vertices.push_back(
-        read_integer(doc, list[k], append_pointer(pointer, std::to_string(k)), Range::closed(0, vertex_count - 1)));
-  }
-  return vertices;
-}
-
 std::vector<Pin> read_pins(const Document& doc, const nlohmann::json& value, const std::string& pointer,
                            const Vec3s& positions) {
   read_array(doc, value, pointer, "pins");
@@ -74,11 +44,12 @@ std::vector<Pin> read_pins(const Document& doc, const nlohmann::json& value, con
   for (std::size_t k = 0; k < value.size(); ++k) {
     Pin pin;
     pin.pointer = append_pointer(pointer, std::to_string(k));
-    ObjectReader r(doc, value[k], pin.pointer, {"vertices", "box", "motion"});
+    ObjectReader r(doc, value[k], pin.pointer, {"vertices", "box", "motion", "target"});
     if (r.exactly_one_of({"vertices", "box"}) == "box") {
-      pin.vertices = read_pin_box(r, positions);
+      pin.vertices = read_box_selection(r, "box", positions);
     } else {
-      pin.vertices = read_pin_vertices(r, static_cast<int>(positions.size()));
+      pin.vertices = read_index_selection(doc, r.require("vertices"), r.pointer_of("vertices"),
+                                          static_cast<int>(positions.size()));
     }
     std::sort(pin.vertices.begin(), pin.vertices.end());
     pin.vertices.erase(std::unique(pin.vertices.begin(), pin.vertices.end()), pin.vertices.end());
@@ -90,7 +61,11 @@ std::vector<Pin> read_pins(const Document& doc, const nlohmann::json& value, con
         doc.fail(pin.pointer, "vertex " + std::to_string(v) + " is already pinned by " + inserted.first->second);
       }
     }
+    if (const nlohmann::json* target = r.find("target")) pin.target = read_target(doc, *target, r.pointer_of("target"));
     if (const nlohmann::json* motion = r.find("motion")) {
+      // An obstacle already moves the pin; keyframes on top would be a second motion.
+      if (!pin.target.obstacle.empty())
+        doc.fail(r.pointer_of("motion"), "a pin that rides on obstacle '" + pin.target.obstacle + "' takes no motion");
       pin.motion = read_motion(doc, *motion, r.pointer_of("motion"));
     }
     r.finish();
@@ -145,6 +120,7 @@ Cloth read_cloth(const Document& doc, const nlohmann::json& value, const std::st
   cloth.positions.reserve(local.positions.size());
   for (const Vec3& x : local.positions) cloth.positions.push_back(placement.apply(x));
   cloth.triangles = std::move(local.triangles);
+  cloth.uvs = std::move(local.uvs);
   cloth.warp_direction = placement.rotation * Vec3::UnitX();
 
   cloth.material = read_material(doc, r.require("material"), r.pointer_of("material"));

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "weft/character/skinned_mesh.hpp"
@@ -58,11 +59,35 @@ struct Material {
   double thickness = 0.0;  ///< m, contact offset from obstacles
 };
 
-/// A set of cloth vertices held in place, optionally moved by keyframes.
+/// What a pin or a sticky zone holds its vertices to: the world, or an obstacle that carries them as it moves
+/// and deforms.
+struct Target {
+  std::string obstacle;     ///< the obstacle's name; empty: the world
+  int obstacle_index = -1;  ///< into Scene::obstacles; -1: the world (resolved once all obstacles are read)
+  std::string pointer;      ///< JSON pointer of the "target" key, for messages
+};
+
+/// A set of cloth vertices held in place: moved by keyframes, or carried by an obstacle.
 struct Pin {
   std::string pointer;        ///< JSON pointer of this pin, for messages (e.g. /cloths/0/pins/1)
   std::vector<int> vertices;  ///< sorted, unique, non-empty
-  Motion motion;              ///< offsets about the rest centroid of `vertices`
+  Motion motion;              ///< offsets about the rest centroid of `vertices` (world target only)
+  Target target;              ///< an obstacle: each vertex rides on its closest surface point at time 0
+};
+
+/// Cloth points pulled to a target by zero-length springs that break when pulled too far (Bridson, Marino,
+/// Fedkiw 2003, Sec. 7, "sticky" regions). Active on frames [first_frame, last_frame], fading in and out.
+struct StickyZone {
+  std::string name;
+  std::string pointer;        ///< e.g. /sticky_zones/0
+  int cloth = 0;              ///< index into Scene::cloths
+  std::vector<int> vertices;  ///< the cloth's vertex indices, sorted, unique, non-empty, none pinned
+  Target target;              ///< world: each point's position at activation; obstacle: its surface point then
+  int first_frame = 0, last_frame = 0;  ///< the window, frames of Scene::frames (first < last)
+  int fade_frames = 0;                  ///< frames over which the pull ramps up after first and down before last
+  double stiffness = 0.0;               ///< N/m: the whole zone's pull per metre, shared by the points by area
+  double damping = 0.0;                 ///< N s/m: the whole zone's, shared the same way
+  double break_distance = 0.0;          ///< m: a point farther than this from its target lets go; 0: never
 };
 
 /// A cloth: resolved triangle mesh in world space at frame start.
@@ -75,6 +100,8 @@ struct Cloth {
   Vec3 warp_direction = Vec3::UnitX();  ///< world direction of the material's warp axis (local +x)
   Material material;
   std::vector<Pin> pins;
+  /// Texture coordinates as (vertex, uv) pairs (TriangleMesh::uvs); empty when the mesh has none.
+  std::vector<std::pair<int, Vec2>> uvs;
 };
 
 struct Shape {
@@ -124,6 +151,7 @@ struct Scene {
   Solver solver;
   std::vector<Cloth> cloths;
   std::vector<Obstacle> obstacles;
+  std::vector<StickyZone> sticky_zones;
   Output output;
   /// Located warnings for the user ("path:line:column: pointer: warning: ..."), e.g. an open obstacle mesh.
   std::vector<std::string> warnings;

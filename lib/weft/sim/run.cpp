@@ -110,6 +110,11 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
     r.extra["unresolved_contact_steps"] = a.unresolved_steps;
     add_field_stats(world, r);
     if (q.self_intersections >= 0) r.extra["self_intersections"] = q.self_intersections;
+    if (!world.sticky_zones().empty()) {
+      // Attachments broken so far, and those holding now (bound and not broken).
+      r.extra["broken_attachments"] = world.sticky_zones().broken();
+      r.extra["held_attachments"] = world.sticky_zones().attached();
+    }
     writer.write(frame, world.state().t, world);
     log.add_frame(r);
     ++result.frames_written;

@@ -29,6 +29,7 @@ World::World(const scene::Scene& scene)
     : system_(model::build_cloth_system(scene.cloths)),
       forces_(system_),
       obstacles_(obstacle::make_obstacles(scene)),
+      sticky_(scene, system_),
       solver_(scene.solver),
       gravity_(scene.gravity) {
   for (const scene::Obstacle& o : scene.obstacles) {
@@ -56,6 +57,7 @@ World::World(const scene::Scene& scene)
       }
       centroid /= double(pin.vertices.size());
       track.motion = obstacle::RigidMotion(pin.motion, Pose{}, centroid);
+      track.obstacle = pin.target.obstacle_index;
       pins_.push_back(std::move(track));
     }
   }
@@ -75,6 +77,13 @@ World::World(const scene::Scene& scene)
       widest_band_ = std::max(widest_band_, contact_[k].tau > 0.0 ? contact_[k].tau : 2.0 * cloth.material.thickness);
   forces_.elastic(state_.x, f_elastic_);
   prepare(0.0, 0.0);
+  // Pins on obstacles ride on the surface points they start at.
+  for (PinTrack& p : pins_) {
+    if (p.obstacle < 0) continue;
+    Vec3s at;
+    for (int v : p.vertices) at.push_back(state_.x[v]);
+    p.bindings = obstacles_[p.obstacle]->bind(at, 0.0);
+  }
 }
 
 void World::prepare(double t0, double t1) {
@@ -125,6 +134,15 @@ double World::obstacle_speed(double t0, double t1) const {
 void World::pin_velocities(double t0, double t1, Vec3s& v_half, Vec3s& v_end) const {
   const double dt = t1 - t0;
   for (const PinTrack& p : pins_) {
+    if (p.obstacle >= 0) {
+      const Vec3s a = obstacles_[p.obstacle]->bound_points(p.bindings, t0);
+      const Vec3s b = obstacles_[p.obstacle]->bound_points(p.bindings, t1);
+      for (size_t i = 0; i < p.vertices.size(); ++i) {
+        v_half[p.vertices[i]] = (b[i] - state_.x[p.vertices[i]]) / dt;  // lands on the surface point at t1
+        v_end[p.vertices[i]] = (b[i] - a[i]) / dt;
+      }
+      continue;
+    }
     for (int v : p.vertices) {
       const Vec3 target = p.motion.point(system_.rest[v], t1);
       v_half[v] = (target - state_.x[v]) / dt;  // lands exactly on the pin's pose at t1
@@ -149,13 +167,16 @@ StepReport World::step(double t1, bool is_strict) {
   const State start = state_;
   const Vec3s warm_start_at_start = warm_start_;
   const double dt = t1 - state_.t;
+  const double t0 = state_.t;
   Vec3s pin_half(system_.vertex_count, Vec3::Zero()), pin_end(system_.vertex_count, Vec3::Zero()), v_half;
-  pin_velocities(state_.t, t1, pin_half, pin_end);
-  prepare(state_.t, t1);
+  prepare(t0, t1);
+  pin_velocities(t0, t1, pin_half, pin_end);
 
   // Predict: elastic forces and bending damping at x_n explicitly, membrane damping implicitly
   // (Bridson et al. 2003, Sec. 4, step 1).
   const integrate::SolveReport first = half_step(dt, state_.v, pin_half, v_half);
+  // Attach: sticky zones pull toward their targets, implicitly per point (response/sticky_zones.hpp).
+  if (!sticky_.empty()) sticky_.pull(obstacles_, state_.x, t0, t1, v_half);
   // Respond: obstacle contact with interface forecasting, alternated with strain limiting (step 2).
   const int unresolved = respond_and_limit(t1, dt, v_half, is_strict);
   // Cloth-cloth contact last, as Bridson et al. 2002 order it: repulsions, then collisions until none is left.
@@ -171,7 +192,10 @@ StepReport World::step(double t1, bool is_strict) {
     state_ = start;
     warm_start_ = warm_start_at_start;
     forces_.elastic(state_.x, f_elastic_);
+    return report;
   }
+  // Sticky points pulled too far let go, once the step stands.
+  if (!sticky_.empty()) sticky_.let_go(obstacles_, state_.x, t0, t1);
   return report;
 }
 

@@ -12,6 +12,7 @@
 #include "weft/obstacle/obstacle.hpp"
 #include "weft/obstacle/rigid_motion.hpp"
 #include "weft/response/obstacle_contact.hpp"
+#include "weft/response/sticky_zones.hpp"
 #include "weft/scene/scene.hpp"
 #include "weft/sim/self_contact.hpp"
 
@@ -34,10 +35,12 @@ struct StepReport {
   int unresolved_contacts = 0;      ///< vertices left inside an obstacle (accepted only by step(t1, false))
 };
 
-/// A pin group: vertices held at the rigid motion of their rest positions.
+/// A pin group: vertices held at the rigid motion of their rest positions, or riding on an obstacle.
 struct PinTrack {
   std::vector<int> vertices;  ///< global vertex indices
   obstacle::RigidMotion motion;
+  int obstacle = -1;                        ///< >= 0: carried by this obstacle instead of `motion`
+  std::vector<obstacle::Binding> bindings;  ///< per vertex, to that obstacle at time 0
 };
 
 class World {
@@ -55,6 +58,8 @@ class World {
   /// Cloth-cloth contact, when the scene asks for it.
   const std::optional<SelfContact>& self_contact() const { return self_contact_; }
   const obstacle::Obstacles& obstacles() const { return obstacles_; }
+  /// The scene's sticky zones (none when it has none).
+  const response::StickyZones& sticky_zones() const { return sticky_; }
   const scene::Solver& solver() const { return solver_; }
   /// Largest stable dt of the explicit elastic step, s (cfl included).
   double stable_dt() const { return stable_dt_; }
@@ -91,6 +96,7 @@ class World {
   std::vector<std::string> obstacle_pointers_;  ///< JSON pointers, for errors in prepare()
   response::ContactMemory contact_memory_;      // per step, kept to avoid reallocation
   std::vector<PinTrack> pins_;
+  response::StickyZones sticky_;
   std::optional<SelfContact> self_contact_;  ///< only with solver.self_collision
   scene::Solver solver_;
   Vec3 gravity_;
