@@ -146,7 +146,7 @@ TEST(StickyZones, BreakAtTheirDistanceWithinOneStepAndNeverReattach) {
     }
   }
   EXPECT_EQ(zones.broken(), 9);  // the whole patch let go, and stayed so while the corners came back
-  EXPECT_EQ(zones.attached(), 0);
+  EXPECT_EQ(zones.held(s.frames.time_of(s.frames.end)), 0);
   // It held through the start of the yank (at 0.05 s) and let go during it (by 0.15 s).
   EXPECT_GT(first_break_step * dt, 0.05);
   EXPECT_LT(first_break_step * dt, 0.15);

@@ -108,10 +108,11 @@ int StickyZones::broken() const {
   return n;
 }
 
-int StickyZones::attached() const {
+int StickyZones::held(double t) const {
   int n = 0;
   for (const Zone& z : zones_)
-    if (z.is_bound) n += static_cast<int>(std::count(z.is_broken.begin(), z.is_broken.end(), 0));
+    if (z.is_bound && t >= z.t_begin - kTimeSlack && t <= z.t_end + kTimeSlack)
+      n += static_cast<int>(std::count(z.is_broken.begin(), z.is_broken.end(), 0));
   return n;
 }
 

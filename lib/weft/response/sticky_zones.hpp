@@ -30,8 +30,8 @@ class StickyZones {
   /// from their targets let go. Returns how many let go.
   int let_go(const obstacle::Obstacles& obstacles, const Vec3s& x, double t0, double t1);
 
-  int broken() const;    ///< points that have let go so far
-  int attached() const;  ///< points bound and not broken
+  int broken() const;        ///< points that have let go so far
+  int held(double t) const;  ///< points of zones acting at time t (s) that are bound and not broken
 
   /// Where each point of zone z is pulled to at time t (m); the zone must be bound.
   Vec3s targets(const obstacle::Obstacles& obstacles, int z, double t) const;

@@ -13,6 +13,18 @@ std::string percent(double fraction) {
   return s.str();
 }
 
+std::string sticky_summary(const scene::Scene& scene) {
+  if (scene.sticky_zones.empty()) return "left out: no sticky zones";
+  size_t points = 0;
+  int on_obstacles = 0;
+  for (const scene::StickyZone& z : scene.sticky_zones) {
+    points += z.vertices.size();
+    on_obstacles += z.target.obstacle_index >= 0;
+  }
+  return std::to_string(scene.sticky_zones.size()) + " zones (" + std::to_string(on_obstacles) + " on obstacles), " +
+         std::to_string(points) + " points on breakable springs";
+}
+
 }  // namespace
 
 Plan make_plan(const scene::Scene& scene, const World& world, const std::string& dir) {
@@ -45,6 +57,7 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
            std::to_string(p.hinges) + " hinges, gravity"},
       {"time integration", true, "Bridson 2003: explicit elastic, implicit damping (CG), adaptive dt"},
       {"pins", p.pinned > 0, p.pinned > 0 ? std::to_string(p.pinned) + " pinned vertices" : "left out: no pins"},
+      {"sticky zones", !scene.sticky_zones.empty(), sticky_summary(scene)},
       {"strain limiting", true, "edges within " + percent(scene.solver.strain_limit) + " of rest length per step"},
       {"obstacle contact", has_obstacles,
        has_obstacles ? std::to_string(scene.obstacles.size()) + " obstacles, forecasting + Coulomb friction"

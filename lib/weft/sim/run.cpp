@@ -111,9 +111,9 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
     add_field_stats(world, r);
     if (q.self_intersections >= 0) r.extra["self_intersections"] = q.self_intersections;
     if (!world.sticky_zones().empty()) {
-      // Attachments broken so far, and those holding now (bound and not broken).
+      // Attachments broken so far, and those holding now (in their window, bound and not broken).
       r.extra["broken_attachments"] = world.sticky_zones().broken();
-      r.extra["held_attachments"] = world.sticky_zones().attached();
+      r.extra["held_attachments"] = world.sticky_zones().held(world.state().t);
     }
     writer.write(frame, world.state().t, world);
     log.add_frame(r);
