@@ -7,6 +7,7 @@
 #include <string>
 
 #include "weft/character/skinned_mesh.hpp"
+#include "weft/integrate/strain_limit.hpp"
 #include "weft/obstacle/surface_binding.hpp"
 #include "weft/scene/load.hpp"
 #include "weft/scene/mesh_topology.hpp"
@@ -152,6 +153,29 @@ TEST(StickyZones, BreakAtTheirDistanceWithinOneStepAndNeverReattach) {
   EXPECT_LT(first_break_step * dt, 0.15);
 }
 
+TEST(StickyZones, StayStableAtAnyStiffness) {
+  // 10^7 N/m on a 1.5 g patch (omega = 8e4 rad/s, 300 times past what an explicit 4 ms step could take) holding
+  // a sheet that falls around it and swings.
+  const scene::Scene s = scene::load_scene_text(R"({"frames": {"end": 24, "fps": 24},
+    "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [0.3, 0.3], "resolution": [11, 11]}},
+                "transform": {"translate": [0, 1, 0]}, "material": {"preset": "cotton"}}],
+    "sticky_zones": [{"name": "held", "cloth": "sheet",
+                      "vertices": {"box": {"min": [-0.031, 0, -0.031], "max": [0.031, 2, 0.031]}},
+                      "target": {"world": true}, "stiffness": 1e7, "damping": 1e3}]})",
+                                                "stiff.json", ".");
+  World world(s);
+  Stepper stepper(world);
+  for (int f = 2; f <= s.frames.end; ++f) {
+    stepper.advance_to(s.frames.time_of(f), f);
+    for (const Vec3& x : world.state().x) ASSERT_TRUE(x.allFinite()) << "frame " << f;
+  }
+  // The sheet's weight (0.13 N) stretches the springs by 1e-8 m; 1e-6 m allows what strain limiting moves.
+  const Vec3s target = world.sticky_zones().targets(world.obstacles(), 0, s.frames.time_of(s.frames.end));
+  for (size_t i = 0; i < target.size(); ++i)
+    EXPECT_LT((world.state().x[world.sticky_zones().vertices(0)[i]] - target[i]).norm(), 1e-6);
+  EXPECT_LE(integrate::max_edge_strain(world.system(), world.state().x), s.solver.strain_limit * 1.01);
+}
+
 // Positions at every frame end.
 std::vector<Vec3s> frame_positions(const scene::Scene& s) {
   World world(s);
@@ -195,7 +219,8 @@ std::string character_scene(const Vec3& patch_at) {
     "cloths": [{"name": "patch", "mesh": {"grid": {"size": [0.04, 0.04], "resolution": [5, 5]}},
                 "transform": {"translate": [)" +
          std::to_string(patch_at.x()) + ", " + std::to_string(patch_at.y()) + ", " + std::to_string(patch_at.z()) +
-         R"(]}, "material": {"preset": "cotton"}}],
+         R"(]}, "material": {"preset": "cotton"},
+                "pins": [{"vertices": [0], "target": {"obstacle": "body"}}]}],
     "obstacles": [{"name": "body", "transform": {"translate": [0, 1.03, 0]},
                    "shape": {"mesh": {"file": ")" +
          std::string(WEFT_SOURCE_DIR) + R"(/assets/characters/BCN_Epileptic.X",
@@ -206,7 +231,8 @@ std::string character_scene(const Vec3& patch_at) {
 }
 
 TEST(StickyZones, FollowASkinnedCharactersSurfaceAtEveryKeyframe) {
-  // A 4 cm patch laid 3 mm above the top of the head (found from the skin at t = 0) sticks to the head.
+  // A 4 cm patch laid 3 mm above the top of the head (found from the skin at t = 0) sticks to the head; its
+  // corner vertex 0 is pinned to the head instead (the zone leaves it to the pin).
   const scene::Scene probe = scene::load_scene_text(character_scene(Vec3(0, 3, 0)), "probe.json", ".");
   const scene::Obstacle& body = probe.obstacles[0];
   Vec3 top(0, -1e9, 0);
@@ -223,7 +249,9 @@ TEST(StickyZones, FollowASkinnedCharactersSurfaceAtEveryKeyframe) {
     stepper.advance_to(s.frames.time_of(f), f);
     const Vec3s expected = obstacle::mesh_bound_points(s.obstacles[0].shape.triangles,
                                                        skinned(s.obstacles[0], s.frames.time_of(f)), bound);
-    for (size_t i = 0; i < expected.size(); ++i) {
+    // Vertex 0 is pinned to the body: on its surface point to round-off (the pin lands there every step).
+    EXPECT_LT((world.state().x[0] - expected[0]).norm(), 1e-9) << "frame " << f;
+    for (size_t i = 1; i < expected.size(); ++i) {
       worst = std::max(worst, (world.state().x[i] - expected[i]).norm());
       moved = std::max(moved, (expected[i] - s.cloths[0].positions[i]).norm());
     }
