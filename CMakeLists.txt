@@ -15,6 +15,9 @@ option(WEFT_SANITIZE "Build with ASan and UBSan" OFF)
 option(WEFT_TESTS "Build the tests" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# What a cache and a checkpoint record of the build that wrote them.
+add_compile_definitions(WEFT_VERSION="${PROJECT_VERSION}"
+                        WEFT_BUILD="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}")
 if(WEFT_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -11,6 +11,9 @@ struct RunArgs {
   std::string frames;      ///< "A:B" or empty
   int threads = 0;         ///< 0: all cores
   bool is_quiet = false;
+  bool is_resume = false;    ///< continue from the output folder's checkpoint
+  int checkpoint_every = 1;  ///< frames between checkpoints
+  std::string command_line;  ///< as typed, for the cache's metadata
 };
 
 struct CcdArgs {

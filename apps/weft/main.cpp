@@ -19,6 +19,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--frames", run.frames, "frames A:B to simulate up to and write");
   run_cmd->add_option("--threads", run.threads, "worker threads (default: all cores)")->check(CLI::PositiveNumber);
   run_cmd->add_flag("--quiet", run.is_quiet, "print errors only");
+  run_cmd->add_flag("--resume", run.is_resume,
+                    "continue from the output folder's checkpoint (from the start when there is none)");
+  run_cmd->add_option("--checkpoint-every", run.checkpoint_every, "frames between checkpoints (default 1)")
+      ->check(CLI::PositiveNumber);
 
   std::string check_scene;
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print its plan");
@@ -46,6 +50,7 @@ int main(int argc, char** argv) {
     std::cout << "weft " << WEFT_VERSION << "\n";
     return 0;
   }
+  for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
   if (*run_cmd) return weft::app::run_command(run);
   if (*check_cmd) return weft::app::check_command(check_scene);
   if (*ccd_cmd) return weft::app::ccd_command(ccd);

@@ -1,14 +1,22 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.hpp"
 #include "errors.hpp"
+#include "weft/cache/checkpoint.hpp"
 #include "weft/scene/load.hpp"
+#include "weft/scene/resolved_json.hpp"
 #include "weft/sim/run.hpp"
 
 namespace weft::app {
@@ -34,6 +42,37 @@ std::pair<int, int> parse_frames(const std::string& text, const scene::Frames& f
   return {a, b};
 }
 
+// Set by SIGTERM and SIGINT; the run stops after the step it is in, with its outputs complete to the last frame.
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int) { g_stop.store(true); }
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw IoError("cannot read '" + path + "' to hash it: " + std::strerror(errno));
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// What the cache records of the run, and the hash that ties a checkpoint to the scene and its assets.
+void describe_run(const scene::Scene& scene, const RunArgs& args, sim::RunOptions& options) {
+  cache::CacheMetadata& m = options.meta;
+  m.scene = scene.text;
+  m.resolved_scene = scene::resolved_json(scene).dump(2);
+  m.weft_version = WEFT_VERSION;
+  m.build = WEFT_BUILD;
+  m.command_line = args.command_line;
+  std::uint64_t hash = cache::fnv1a(scene.text);
+  for (const std::string& asset : scene.assets) {
+    const std::uint64_t h = cache::fnv1a(file_bytes(asset));
+    m.asset_paths.push_back(asset);
+    m.asset_hashes.push_back("fnv1a64:" + cache::hex_hash(h));
+    hash = cache::fnv1a(asset + cache::hex_hash(h), hash);
+  }
+  options.scene_hash = cache::hex_hash(hash);
+}
+
 std::string format_distance(double d) {
   if (std::isnan(d)) return "none";
   char buf[32];
@@ -56,6 +95,13 @@ int run_command(const RunArgs& args) {
     options.last_frame = scene.frames.end;
     if (!args.frames.empty())
       std::tie(options.first_frame, options.last_frame) = parse_frames(args.frames, scene.frames);
+    options.is_resume = args.is_resume;
+    options.checkpoint_every = args.checkpoint_every;
+    describe_run(scene, args, options);
+    g_stop.store(false);
+    options.stop = &g_stop;
+    std::signal(SIGTERM, on_stop_signal);
+    std::signal(SIGINT, on_stop_signal);
 
     const bool is_terminal = isatty(STDERR_FILENO);
     const int total = options.last_frame - options.first_frame + 1;
@@ -78,6 +124,15 @@ int run_command(const RunArgs& args) {
       }
     };
     const sim::RunResult result = sim::run_scene(scene, options, on_frame);
+    if (result.exit_code == ExitCode::kInterrupted) {
+      std::fprintf(stderr,
+                   "\nweft: interrupted; frames up to %d are complete. Resume with: weft run %s -o %s%s --resume\n",
+                   result.last_complete_frame, args.scene.c_str(), options.output_dir.c_str(),
+                   args.frames.empty() ? "" : (" --frames " + args.frames).c_str());
+      return int(result.exit_code);
+    }
+    if (!args.is_quiet && result.resumed_from >= 0)
+      std::printf("resumed after frame %d from %s/checkpoint.bin\n", result.resumed_from, options.output_dir.c_str());
     if (!args.is_quiet)
       std::printf("done: %d frames, %lld substeps, %.2f s, outputs in %s\n", result.frames_written, result.substeps,
                   result.wall_seconds, options.output_dir.c_str());

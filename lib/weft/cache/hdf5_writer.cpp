@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <set>
 
+#include "weft/cache/hdf5_reader.hpp"
 #include "weft/cache/hdf5_util.hpp"
 #include "weft/core/check.hpp"
 #include "weft/core/error.hpp"
@@ -60,6 +61,71 @@ struct Hdf5Writer::Impl {
   bool is_stats_staged = false;
   int frame_count = 0;
   bool is_broken = false;  // an earlier write failed part-way: the datasets may disagree in length
+
+  Hid file_access(const std::string& what) const {
+    Hid fapl = checked(detail::property_list(H5P_FILE_ACCESS), what);
+    H5AC_cache_config_t mdc;
+    mdc.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+    check(H5Pget_mdc_config(fapl.get(), &mdc), what);
+    mdc.incr_mode = H5C_incr__off;
+    mdc.flash_incr_mode = H5C_flash_incr__off;
+    mdc.decr_mode = H5C_decr__off;
+    mdc.evictions_enabled = false;
+    check(H5Pset_mdc_config(fapl.get(), &mdc), what);
+    // No file lock, so that other processes (a viewer, h5dump) can read the cache while the run goes on; they see
+    // the frames of the last flush. HDF5 would otherwise hold an exclusive lock until the writer closes.
+    check(H5Pset_file_locking(fapl.get(), false, true), what);
+    return fapl;
+  }
+
+  // A variable-length UTF-8 string type.
+  Hid string_type(const std::string& what) const {
+    Hid type = checked(Hid(H5Tcopy(H5T_C_S1), H5Tclose), what);
+    check(H5Tset_size(type.get(), H5T_VARIABLE), what);
+    check(H5Tset_cset(type.get(), H5T_CSET_UTF8), what);
+    return type;
+  }
+
+  // A one-dimensional dataset of strings (rank 0 when `scalar`).
+  void write_strings(hid_t parent, const char* name, const std::vector<std::string>& values, bool scalar,
+                     const std::string& what) const {
+    const Hid type = string_type(what);
+    const hsize_t dims[1] = {values.size()};
+    const Hid space =
+        scalar ? checked(Hid(H5Screate(H5S_SCALAR), H5Sclose), what) : checked(detail::simple_space(1, dims), what);
+    const Hid dataset = checked(
+        Hid(H5Dcreate2(parent, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose), what);
+    std::vector<const char*> pointers;
+    for (const std::string& v : values) pointers.push_back(v.c_str());
+    if (!pointers.empty())
+      check(H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()), what);
+  }
+
+  void write_metadata(const CacheMetadata& meta) {
+    const std::string what = "write the metadata of";
+    const Hid group =
+        checked(Hid(H5Gcreate2(file.get(), "meta", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose), what);
+    write_strings(group.get(), "scene", {meta.scene}, true, what);
+    write_strings(group.get(), "resolved_scene", {meta.resolved_scene}, true, what);
+    write_strings(group.get(), "weft_version", {meta.weft_version}, true, what);
+    write_strings(group.get(), "build", {meta.build}, true, what);
+    write_strings(group.get(), "command_line", {meta.command_line}, true, what);
+    write_strings(group.get(), "asset_paths", meta.asset_paths, false, what);
+    write_strings(group.get(), "asset_hashes", meta.asset_hashes, false, what);
+  }
+
+  // Opens the dataset `name` of `parent` for appending, cut back to `rows` rows along its first dimension.
+  Hid reopen_rows(hid_t parent, const std::string& name, hsize_t rows, const std::string& what) const {
+    Hid dataset = checked(Hid(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose), what);
+    const Hid space = checked(Hid(H5Dget_space(dataset.get()), H5Sclose), what);
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    if (rank < 1 || rank > 3) fail(what);
+    hsize_t dims[3];
+    check(H5Sget_simple_extent_dims(space.get(), dims, nullptr), what);
+    dims[0] = rows;
+    check(H5Dset_extent(dataset.get(), dims), what);
+    return dataset;
+  }
 
   [[noreturn]] void fail(const std::string& what) const {
     throw IoError("cannot " + what + " cache '" + path + "': " + detail::hdf5_error_reason());
@@ -177,7 +243,10 @@ struct Hdf5Writer::Impl {
   }
 };
 
-Hdf5Writer::Hdf5Writer(const std::string& path, const std::vector<ClothTopology>& cloths, double fps)
+Hdf5Writer::Hdf5Writer() : impl_(std::make_unique<Impl>()) {}
+
+Hdf5Writer::Hdf5Writer(const std::string& path, const std::vector<ClothTopology>& cloths, double fps,
+                       const CacheMetadata& meta)
     : impl_(std::make_unique<Impl>()) {
   detail::silence_hdf5_errors();
   Impl& m = *impl_;
@@ -208,27 +277,59 @@ Hdf5Writer::Hdf5Writer(const std::string& path, const std::vector<ClothTopology>
   // frame and cloth (measured: 18 MB more after 20,000 frames of 4 cloths; 0.3-0.7 ms per frame either way).
   // Evictions can only be off with automatic resizing off.
   const std::string what = "create";
-  const Hid fapl = m.checked(detail::property_list(H5P_FILE_ACCESS), what);
-  H5AC_cache_config_t mdc;
-  mdc.version = H5AC__CURR_CACHE_CONFIG_VERSION;
-  m.check(H5Pget_mdc_config(fapl.get(), &mdc), what);
-  mdc.incr_mode = H5C_incr__off;
-  mdc.flash_incr_mode = H5C_flash_incr__off;
-  mdc.decr_mode = H5C_decr__off;
-  mdc.evictions_enabled = false;
-  m.check(H5Pset_mdc_config(fapl.get(), &mdc), what);
-  // No file lock, so that other processes (a viewer, h5dump) can read the cache while the run goes on; they see
-  // the frames of the last flush. HDF5 would otherwise hold an exclusive lock until the writer closes.
-  m.check(H5Pset_file_locking(fapl.get(), false, true), what);
-
+  const Hid fapl = m.file_access(what);
   m.file = m.checked(Hid(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose), what);
   m.write_root_attributes(fps);
+  m.write_metadata(meta);
   m.frames = m.create_rows(m.file.get(), "frames", H5T_STD_I32LE, what);
   m.times = m.create_rows(m.file.get(), "times", H5T_IEEE_F64LE, what);
   const Hid cloths_group = m.create_ordered_group("cloths", what);
   for (const ClothTopology& c : cloths) m.add_cloth(cloths_group.get(), c);
   // A run killed before its first frame still leaves a valid cache, of zero frames.
   m.check(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL), "flush");
+}
+
+Hdf5Writer Hdf5Writer::reopen(const std::string& path, const std::vector<ClothTopology>& cloths, int keep_frames) {
+  std::vector<std::string> stat_names;
+  {
+    // The reader checks the file is a readable weft cache; then it must be this run's.
+    const Hdf5Reader reader(path);
+    if (reader.cloth_names().size() != cloths.size())
+      throw InputError("cache '" + path + "' holds " + std::to_string(reader.cloth_names().size()) +
+                       " cloths, the scene " + std::to_string(cloths.size()));
+    for (std::size_t c = 0; c < cloths.size(); ++c) {
+      if (reader.cloth_names()[c] != cloths[c].name || reader.vertex_count(int(c)) != cloths[c].vertex_count ||
+          reader.triangles(int(c)) != cloths[c].triangles)
+        throw InputError("cache '" + path + "': cloth " + std::to_string(c) + " ('" + reader.cloth_names()[c] +
+                         "') is not the scene's cloth '" + cloths[c].name + "' (name, vertices or triangles differ)");
+    }
+    if (reader.frame_count() < keep_frames)
+      throw InputError("cache '" + path + "' holds " + std::to_string(reader.frame_count()) + " frames, " +
+                       std::to_string(keep_frames) + " are needed to resume");
+    stat_names = reader.stat_names();
+  }
+  detail::silence_hdf5_errors();
+  Hdf5Writer w;
+  Impl& m = *w.impl_;
+  m.path = path;
+  const std::string what = "reopen";
+  const Hid fapl = m.file_access(what);
+  m.file = m.checked(Hid(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose), what);
+  const hsize_t rows = static_cast<hsize_t>(keep_frames);
+  m.frames = m.reopen_rows(m.file.get(), "frames", rows, what);
+  m.times = m.reopen_rows(m.file.get(), "times", rows, what);
+  for (const ClothTopology& c : cloths)
+    m.cloths.push_back(
+        {c.name, c.vertex_count, m.reopen_rows(m.file.get(), "cloths/" + c.name + "/positions", rows, what)});
+  if (!stat_names.empty()) {
+    m.stats_group = m.checked(Hid(H5Gopen2(m.file.get(), "stats", H5P_DEFAULT), H5Gclose), what);
+    for (const std::string& name : stat_names)
+      m.stat_columns.push_back(m.reopen_rows(m.stats_group.get(), name, rows, what));
+    m.stat_names = stat_names;
+  }
+  m.frame_count = keep_frames;
+  m.check(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL), "flush");
+  return w;
 }
 
 Hdf5Writer::~Hdf5Writer() {

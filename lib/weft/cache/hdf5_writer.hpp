@@ -18,11 +18,25 @@ struct ClothTopology {
   Tris triangles;
 };
 
+/// What a cache records about the run that wrote it (/meta in hdf5_layout.hpp).
+struct CacheMetadata {
+  std::string scene;           ///< the scene file's text, as given
+  std::string resolved_scene;  ///< the scene as weft read it, every default filled in (JSON)
+  std::string weft_version, build, command_line;
+  std::vector<std::string> asset_paths, asset_hashes;  ///< every file the scene reads, and its hash
+};
+
 /// Appends frames to `<dir>/cache.h5`. Not copyable; movable.
 class Hdf5Writer {
  public:
-  /// Creates (truncates) the file at `path` and writes each cloth's triangles. Throws IoError naming the path.
-  Hdf5Writer(const std::string& path, const std::vector<ClothTopology>& cloths, double fps);
+  /// Creates (truncates) the file at `path` and writes each cloth's triangles and `meta`. Throws IoError naming the
+  /// path.
+  Hdf5Writer(const std::string& path, const std::vector<ClothTopology>& cloths, double fps,
+             const CacheMetadata& meta = {});
+  /// Opens the cache at `path` written for the same cloths to append to it after its first `keep_frames` frames
+  /// (later ones are dropped: a resumed run writes them again). IoError when it is unreadable, InputError when it
+  /// is for other cloths or holds fewer frames.
+  static Hdf5Writer reopen(const std::string& path, const std::vector<ClothTopology>& cloths, int keep_frames);
   /// Closes the file; never throws (call close() to see errors).
   ~Hdf5Writer();
   Hdf5Writer(Hdf5Writer&&) noexcept;
@@ -44,6 +58,7 @@ class Hdf5Writer {
   int frame_count() const;
 
  private:
+  Hdf5Writer();
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,9 +1,12 @@
 #include "weft/cache/run_log.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <limits>
 
 #include "weft/cache/atomic_file.hpp"
 #include "weft/core/check.hpp"
+#include "weft/core/error.hpp"
 
 namespace weft::cache {
 
@@ -35,6 +38,38 @@ nlohmann::ordered_json frame_entry(const FrameRecord& r) {
 }  // namespace
 
 RunLog::RunLog(std::string path) : path_(std::move(path)) {}
+
+RunLog RunLog::resume(std::string path, int last_frame) {
+  RunLog log(path);
+  std::ifstream file(path);
+  nlohmann::ordered_json old;
+  try {
+    if (!file) throw std::runtime_error("no such file");
+    old = nlohmann::ordered_json::parse(file);
+    for (const auto& f : old.at("frames")) {
+      FrameRecord r;
+      const auto number = [](const nlohmann::ordered_json& v) {
+        return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+      };
+      r.frame = f.at("frame").get<int>();
+      if (r.frame > last_frame) break;
+      r.time = number(f.at("time"));
+      r.wall_seconds = number(f.at("wall_seconds"));
+      r.substeps = f.at("substeps").get<int>();
+      r.min_obstacle_distance = number(f.at("min_obstacle_distance"));
+      r.penetrating_vertices = f.at("penetrating_vertices").get<int>();
+      r.max_strain = number(f.at("max_strain"));
+      for (const auto& [key, value] : f.items())
+        if (!frame_entry(FrameRecord{}).contains(key)) r.extra[key] = value;
+      log.frames_.push_back(r);
+      log.wall_seconds_sum_ += r.wall_seconds;
+      log.substeps_sum_ += r.substeps;
+    }
+  } catch (const std::exception& e) {
+    throw IoError("cannot resume the run log '" + path + "': " + e.what());
+  }
+  return log;
+}
 
 void RunLog::add_frame(const FrameRecord& r) {
   WEFT_CHECK(!is_finished_);

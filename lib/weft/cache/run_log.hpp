@@ -39,6 +39,9 @@ class RunLog {
  public:
   /// A log that writes to `path`; nothing is written until the first add_frame or finish.
   explicit RunLog(std::string path);
+  /// The log of a resumed run: the frames of the existing `path` up to `last_frame`. IoError naming the path when it
+  /// cannot be read or parsed.
+  static RunLog resume(std::string path, int last_frame);
   /// Appends a frame's record, then rewrites the file; IoError naming the path on failure.
   void add_frame(const FrameRecord& r);
   /// Records the run's totals, then rewrites the file; IoError naming the path on failure.

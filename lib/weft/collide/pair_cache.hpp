@@ -44,6 +44,10 @@ class PairCache {
   StepCollisions collisions(const Vec3s& x0, const Vec3s& x1, double min_distance,
                             const std::vector<char>* dirty = nullptr, const SkipPair& skip = {}) const;
 
+  /// Forgets the list, so the next cover() searches everything: its order then depends only on the positions from
+  /// here on (a resumed run and an uninterrupted one restart at the same frames and agree bit for bit).
+  void restart() { room_.clear(); }
+
   long long searches() const { return searches_; }  ///< traversals so far (partial ones too)
   /// A search is partial (only the pairs of vertices that left their room) while fewer than 1 in this many left.
   static constexpr size_t kPartialShare = 8;

@@ -12,6 +12,7 @@ enum class ExitCode : int {
   kBadInput = 2,
   kIoError = 3,
   kQualityCheckFailed = 4,
+  kInterrupted = 5,  ///< SIGTERM or SIGINT: the completed frames and their checkpoint are on disk
 };
 
 /// Bad scene, bad mesh content or bad usage: exit 2. `what()` reads like a compiler message.

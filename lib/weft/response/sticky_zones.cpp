@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "weft/core/error.hpp"
+
 namespace weft::response {
 namespace {
 
@@ -114,6 +116,27 @@ int StickyZones::held(double t) const {
     if (z.is_bound && t >= z.t_begin - kTimeSlack && t <= z.t_end + kTimeSlack)
       n += static_cast<int>(std::count(z.is_broken.begin(), z.is_broken.end(), 0));
   return n;
+}
+
+std::vector<StickyZones::ZoneState> StickyZones::state() const {
+  std::vector<ZoneState> out;
+  for (const Zone& z : zones_) out.push_back({z.is_bound, z.bindings, z.is_broken});
+  return out;
+}
+
+void StickyZones::restore(const std::vector<ZoneState>& zones) {
+  if (zones.size() != zones_.size())
+    throw InputError("the checkpoint has " + std::to_string(zones.size()) + " sticky zones, the scene " +
+                     std::to_string(zones_.size()));
+  for (size_t k = 0; k < zones.size(); ++k) {
+    Zone& z = zones_[k];
+    const ZoneState& c = zones[k];
+    if (c.is_broken.size() != z.vertices.size() || (c.is_bound && c.bindings.size() != z.vertices.size()))
+      throw InputError("the checkpoint's sticky zone " + std::to_string(k) + " has other points than the scene's");
+    z.is_bound = c.is_bound;
+    z.bindings = c.bindings;
+    z.is_broken = c.is_broken;
+  }
 }
 
 }  // namespace weft::response

@@ -39,6 +39,15 @@ class StickyZones {
   const std::vector<int>& vertices(int z) const { return zones_[z].vertices; }
   /// Per point of zone z: 1 once it has let go.
   const std::vector<char>& broken_points(int z) const { return zones_[z].is_broken; }
+  /// What a zone carries from step to step: whether it is bound, its bindings, which points let go.
+  struct ZoneState {
+    bool is_bound = false;
+    std::vector<obstacle::Binding> bindings;
+    std::vector<char> is_broken;
+  };
+  /// The zones' state, for checkpoints, and its restoration; InputError when it does not fit the zones.
+  std::vector<ZoneState> state() const;
+  void restore(const std::vector<ZoneState>& zones);
   /// The pull's weight at time t (s): 0 outside the window, ramping linearly over the fades, 1 between.
   double weight(int z, double t) const;
 

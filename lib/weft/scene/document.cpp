@@ -1,5 +1,7 @@
 #include "weft/scene/document.hpp"
 
+#include <algorithm>
+
 #include "weft/core/error.hpp"
 
 namespace weft::scene::detail {
@@ -73,6 +75,10 @@ std::string Document::message_at(TextLocation where, const std::string& pointer,
 
 std::string Document::message_at_value(const std::string& pointer, const std::string& message) const {
   return message_at(map_.value_location(pointer), pointer, message);
+}
+
+void Document::note_asset(const std::string& resolved) const {
+  if (std::find(assets_.begin(), assets_.end(), resolved) == assets_.end()) assets_.push_back(resolved);
 }
 
 std::string Document::message_at_key(const std::string& pointer, const std::string& message) const {

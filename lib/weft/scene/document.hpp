@@ -37,7 +37,12 @@ class Document {
   /// A short description of `value` for "got ...": numbers as written, strings quoted, "an object", ...
   std::string describe(const std::string& pointer, const nlohmann::json& value) const;
 
+  /// Records a file the scene reads (resolved path), once, in reading order; the loader lists them in Scene::assets.
+  void note_asset(const std::string& resolved) const;
+  const std::vector<std::string>& assets() const { return assets_; }
+
  private:
+  mutable std::vector<std::string> assets_;
   std::string path_;
   std::string base_dir_;
   nlohmann::json root_;

@@ -146,6 +146,8 @@ Scene load_scene_text(const std::string& text, const std::string& path, const st
   scene.sticky_zones = detail::read_sticky_zones(root, scene, scene.warnings);
   scene.output = read_output(root, path);
   root.finish();
+  scene.text = text;
+  scene.assets = doc.assets();
   return scene;
 }
 

@@ -23,6 +23,7 @@ template <class Load>
 auto load_asset(const Document& doc, const std::string& file, const std::string& io_pointer,
                 const std::string& input_pointer, const std::string& prefix, Load&& load) {
   const std::string resolved = resolve_asset(doc, file);
+  doc.note_asset(resolved);
   try {
     return load(resolved);
   } catch (const IoError& e) {

@@ -145,7 +145,9 @@ struct Output {
 };
 
 struct Scene {
-  std::string path;  ///< the scene file as given
+  std::string path;                 ///< the scene file as given
+  std::string text;                 ///< its JSON text
+  std::vector<std::string> assets;  ///< every file it reads (resolved paths), in reading order
   Frames frames;
   Vec3 gravity = Vec3(0.0, -9.81, 0.0);  ///< m/s^2
   Solver solver;

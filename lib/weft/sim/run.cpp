@@ -1,13 +1,17 @@
 #include "weft/sim/run.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <sstream>
 
+#include "weft/cache/checkpoint.hpp"
 #include "weft/cache/ensure_directory.hpp"
+#include "weft/cache/hdf5_reader.hpp"
 #include "weft/cache/hdf5_writer.hpp"
 #include "weft/cache/obj_writer.hpp"
+#include "weft/sim/checkpoint_state.hpp"
 #include "weft/sim/frame_quality.hpp"
 #include "weft/sim/stepper.hpp"
 #include "weft/sim/world.hpp"
@@ -19,26 +23,52 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+std::vector<cache::ClothTopology> topologies_of(const model::ClothSystem& s) {
+  std::vector<cache::ClothTopology> out;
+  for (const model::ClothRange& c : s.cloths) {
+    cache::ClothTopology topo{c.name, c.vertex_count, {}};
+    for (int t = 0; t < c.triangle_count; ++t) {
+      Tri tri = s.triangles[c.first_triangle + t];
+      for (int& v : tri) v -= c.first_vertex;
+      topo.triangles.push_back(tri);
+    }
+    out.push_back(std::move(topo));
+  }
+  return out;
+}
+
+// The frame's statistics as cache columns: every number of its run.json entry (a scene writes the same ones every
+// frame), in the entry's order.
+std::vector<std::pair<std::string, double>> stat_columns(const cache::FrameRecord& r) {
+  std::vector<std::pair<std::string, double>> out = {{"wall_seconds", r.wall_seconds},
+                                                     {"substeps", r.substeps},
+                                                     {"min_obstacle_distance", r.min_obstacle_distance},
+                                                     {"penetrating_vertices", r.penetrating_vertices},
+                                                     {"max_strain", r.max_strain}};
+  for (const auto& [key, value] : r.extra.items())
+    if (value.is_number()) out.emplace_back(key, value.get<double>());
+  return out;
+}
+
 // Writes one frame of every cloth to the outputs the scene asks for.
 class FrameWriter {
  public:
-  FrameWriter(const scene::Scene& scene, const World& world, const std::string& dir) : scene_(scene), dir_(dir) {
+  // A new cache, or with `keep` >= 0 the existing one, cut back to its first `keep` frames.
+  FrameWriter(const scene::Scene& scene, const World& world, const std::string& dir, const cache::CacheMetadata& meta,
+              int keep)
+      : scene_(scene), dir_(dir), topologies_(topologies_of(world.system())) {
     cache::ensure_directory(dir);
-    const model::ClothSystem& s = world.system();
     if (scene.output.obj) cache::ensure_directory(dir + "/obj");
-    for (const model::ClothRange& c : s.cloths) {
-      cache::ClothTopology topo{c.name, c.vertex_count, {}};
-      for (int t = 0; t < c.triangle_count; ++t) {
-        Tri tri = s.triangles[c.first_triangle + t];
-        for (int& v : tri) v -= c.first_vertex;
-        topo.triangles.push_back(tri);
-      }
-      topologies_.push_back(std::move(topo));
+    if (!scene.output.hdf5) return;
+    const std::string path = dir + "/" + cache::kCacheFileName;
+    if (keep >= 0) {
+      hdf5_.emplace(cache::Hdf5Writer::reopen(path, topologies_, keep));
+    } else {
+      hdf5_.emplace(path, topologies_, scene.frames.fps, meta);
     }
-    if (scene.output.hdf5) hdf5_.emplace(dir + "/cache.h5", topologies_, scene.frames.fps);
   }
 
-  void write(int frame, double time, const World& world) {
+  void write(const cache::FrameRecord& r, const World& world) {
     const model::ClothSystem& s = world.system();
     std::vector<Vec3s> per_cloth;
     for (const model::ClothRange& c : s.cloths)
@@ -47,11 +77,12 @@ class FrameWriter {
     if (hdf5_) {
       std::vector<const Vec3s*> views;
       for (const Vec3s& p : per_cloth) views.push_back(&p);
-      hdf5_->write_frame(frame, time, views);
+      hdf5_->write_stats(stat_columns(r));
+      hdf5_->write_frame(r.frame, r.time, views);
     }
     if (scene_.output.obj)
       for (size_t c = 0; c < per_cloth.size(); ++c)
-        cache::write_obj(cache::obj_frame_path(dir_, topologies_[c].name, frame), per_cloth[c],
+        cache::write_obj(cache::obj_frame_path(dir_, topologies_[c].name, r.frame), per_cloth[c],
                          topologies_[c].triangles);
   }
 
@@ -87,6 +118,31 @@ void add_field_stats(World& world, cache::FrameRecord& r) {
   r.extra["sdf_voxels"] = total.voxels;
 }
 
+// The checkpoint to resume from, checked against this scene and run; none when there is none to resume.
+std::optional<cache::Checkpoint> checkpoint_to_resume(const RunOptions& options, const std::string& path) {
+  if (!options.is_resume || !std::filesystem::exists(path)) return std::nullopt;
+  cache::Checkpoint c = cache::read_checkpoint(path);
+  if (c.scene_hash != options.scene_hash)
+    throw InputError("checkpoint '" + path + "' was written for another version of the scene or its assets (hash " +
+                     c.scene_hash + ", now " + options.scene_hash + "); run without --resume to start afresh");
+  if (c.weft_version != WEFT_VERSION)
+    throw InputError("checkpoint '" + path + "' was written by weft " + c.weft_version + ", this is weft " +
+                     WEFT_VERSION + "; a resumed run equals an uninterrupted one only with the same build");
+  if (c.frame + 1 < options.first_frame)
+    throw InputError("--frames starts at frame " + std::to_string(options.first_frame) + " but checkpoint '" + path +
+                     "' is at frame " + std::to_string(c.frame) + ": run the frames up to " +
+                     std::to_string(options.first_frame - 1) + " first");
+  return c;
+}
+
+// How many frames of the existing cache a run resumed after `frame` keeps: those up to it.
+int cache_frames_up_to(const std::string& path, int frame) {
+  const cache::Hdf5Reader reader(path);
+  int keep = 0;
+  for (int f : reader.frames()) keep += f <= frame;
+  return keep;
+}
+
 }  // namespace
 
 RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const FrameObserver& on_frame) {
@@ -94,8 +150,20 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
   RunResult result;
   World world(scene);
   Stepper stepper(world);
-  FrameWriter writer(scene, world, options.output_dir);
-  cache::RunLog log(options.output_dir + "/run.json");
+  const std::string& dir = options.output_dir;
+  const std::string checkpoint_path = dir + "/" + cache::kCheckpointFileName;
+  const std::optional<cache::Checkpoint> resumed = checkpoint_to_resume(options, checkpoint_path);
+  int from = scene.frames.start;  // the state is at this frame's end
+  if (resumed) {
+    restore_checkpoint(*resumed, world, stepper);
+    from = resumed->frame;
+    result.resumed_from = from;
+  }
+  const std::string cache_path = dir + "/" + cache::kCacheFileName;
+  const int keep = resumed && scene.output.hdf5 ? cache_frames_up_to(cache_path, from) : -1;
+  FrameWriter writer(scene, world, dir, options.meta, keep);
+  cache::RunLog log = resumed ? cache::RunLog::resume(dir + "/run.json", from) : cache::RunLog(dir + "/run.json");
+  result.last_complete_frame = resumed ? from : -1;
 
   auto finish = [&](ExitCode code) {
     result.wall_seconds = seconds_since(start);
@@ -115,9 +183,10 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
       r.extra["broken_attachments"] = world.sticky_zones().broken();
       r.extra["held_attachments"] = world.sticky_zones().held(world.state().t);
     }
-    writer.write(frame, world.state().t, world);
+    writer.write(r, world);
     log.add_frame(r);
     ++result.frames_written;
+    result.last_complete_frame = frame;
     if (!passes_quality(q, scene.solver.strain_limit) && result.exit_code == ExitCode::kOk) {
       result.exit_code = ExitCode::kQualityCheckFailed;
       std::ostringstream m;
@@ -128,14 +197,28 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
     }
     if (on_frame) on_frame(r);
   };
+  // After the frame's outputs, so that a checkpoint never runs ahead of the cache.
+  auto checkpoint = [&](int frame) {
+    const bool is_due = options.checkpoint_every > 0 && (frame - scene.frames.start) % options.checkpoint_every == 0;
+    if (is_due || frame == options.last_frame)
+      cache::write_checkpoint(checkpoint_path, take_checkpoint(world, stepper, frame, options.scene_hash));
+  };
 
   try {
-    if (options.first_frame <= scene.frames.start) emit(scene.frames.start, 0.0, AdvanceReport{});
-    for (int f = scene.frames.start + 1; f <= options.last_frame; ++f) {
+    if (!resumed && options.first_frame <= scene.frames.start) emit(scene.frames.start, 0.0, AdvanceReport{});
+    for (int f = from + 1; f <= options.last_frame; ++f) {
       const Clock::time_point t0 = Clock::now();
-      const AdvanceReport a = stepper.advance_to(scene.frames.time_of(f), f);
+      world.begin_frame();
+      const AdvanceReport a = stepper.advance_to(scene.frames.time_of(f), f, options.stop);
       result.substeps += a.substeps;
+      if (a.is_interrupted) {  // the unfinished frame is dropped; the outputs end at the last complete one
+        writer.close();
+        finish(ExitCode::kInterrupted);
+        result.exit_code = ExitCode::kInterrupted;
+        return result;
+      }
       if (f >= options.first_frame) emit(f, seconds_since(t0), a);
+      checkpoint(f);
     }
     writer.close();
   } catch (const SimulationError&) {

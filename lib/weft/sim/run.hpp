@@ -1,8 +1,10 @@
 #pragma once
 // The frame loop: steps a world frame by frame and writes the outputs the scene asks for.
+#include <atomic>
 #include <functional>
 #include <string>
 
+#include "weft/cache/hdf5_writer.hpp"
 #include "weft/cache/run_log.hpp"
 #include "weft/core/error.hpp"
 #include "weft/scene/scene.hpp"
@@ -10,9 +12,16 @@
 namespace weft::sim {
 
 struct RunOptions {
-  std::string output_dir;  ///< where cache.h5, obj/ and run.json go
-  int first_frame = 0;     ///< first frame written (>= scene start); the simulation always starts at `start`
+  std::string output_dir;  ///< where cache.h5, obj/, run.json and checkpoint.bin go
+  int first_frame = 0;     ///< first frame written (>= scene start)
   int last_frame = 0;      ///< last frame simulated and written (<= scene end)
+  /// Continue from the output folder's checkpoint (when there is one) instead of from frame `start`; the cache and
+  /// run.json keep their frames up to it. Without a checkpoint the run starts afresh.
+  bool is_resume = false;
+  int checkpoint_every = 1;                 ///< frames between checkpoints (0: none); the last frame always gets one
+  const std::atomic<bool>* stop = nullptr;  ///< set (by a signal handler) to stop after the current step
+  std::string scene_hash;                   ///< identifies the scene and its assets in checkpoints
+  cache::CacheMetadata meta;                ///< what the cache records about the run
 };
 
 struct RunResult {
@@ -20,7 +29,9 @@ struct RunResult {
   int frames_written = 0;
   long long substeps = 0;
   double wall_seconds = 0.0;
-  std::string quality_message;  ///< the first failing frame, when exit_code is kQualityCheckFailed
+  std::string quality_message;   ///< the first failing frame, when exit_code is kQualityCheckFailed
+  int resumed_from = -1;         ///< the checkpoint's frame when the run resumed from one
+  int last_complete_frame = -1;  ///< the last frame in the outputs (after an interruption: where to resume)
 };
 
 /// Called after each written frame, for progress output.

@@ -32,6 +32,8 @@ class SelfContact {
 
   /// Intersecting triangle pairs at x (the exact audit), for the frame's quality check.
   int intersections(const Vec3s& x) const;
+  /// At a frame start: the pair list is searched afresh (PairCache::restart).
+  void restart() { cache_.restart(); }
 
   /// Rounds of detection and merging before a step is given up (Bridson et al. iterate until none is left).
   static constexpr int kZoneRounds = 20;

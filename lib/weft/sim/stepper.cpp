@@ -23,7 +23,7 @@ double Stepper::dt_cap() const {
   return std::min({dt_max, world_.stable_dt(), by_displacement, by_obstacle});
 }
 
-AdvanceReport Stepper::advance_to(double t_end, int frame) {
+AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<bool>* stop) {
   AdvanceReport report;
   report.dt_smallest = std::numeric_limits<double>::infinity();
   const double dt_min = world_.solver().dt_min;
@@ -33,6 +33,10 @@ AdvanceReport Stepper::advance_to(double t_end, int frame) {
   double dt_before_held = 0.0;
   bool is_strict = true;
   while (world_.state().t < t_end) {
+    if (stop && stop->load()) {
+      report.is_interrupted = true;
+      return report;
+    }
     const double t = world_.state().t;
     world_.prepare(t, t_end);  // fields for this frame interval, before dt reads the obstacles' speed
     const double cap = dt_cap();

@@ -1,6 +1,8 @@
 #pragma once
 // Adaptive time stepping (Bridson et al. 2003, Sec. 4): the largest dt the stability estimate, the
 // displacement bound and dt_max allow; halved when a step is rejected, grown back after success.
+#include <atomic>
+
 #include "weft/sim/world.hpp"
 
 namespace weft::sim {
@@ -12,6 +14,7 @@ struct AdvanceReport {
   int cg_iterations = 0;
   int strain_exceeded_steps = 0;  ///< steps accepted with strain over the limit (see kRetries)
   int unresolved_steps = 0;       ///< steps accepted with vertices left inside an obstacle
+  bool is_interrupted = false;    ///< `stop` was set: the frame is unfinished
 };
 
 class Stepper {
@@ -19,9 +22,12 @@ class Stepper {
   explicit Stepper(World& world);
   /// Steps the world to exactly t_end (s). Throws SimulationError (frame, time, failing stage) when a step
   /// fails at dt_min.
-  AdvanceReport advance_to(double t_end, int frame);
+  /// With `stop`, returns after the step during which it became set (is_interrupted).
+  AdvanceReport advance_to(double t_end, int frame, const std::atomic<bool>* stop = nullptr);
   /// The dt the next step will try, s.
   double dt() const { return dt_; }
+  /// Sets the dt the next step tries (a resumed run continues with the checkpoint's), s.
+  void set_dt(double dt) { dt_ = dt; }
   /// Halvings a step gets for strain or contact alone before the frame goes on non-strictly (World::step): when
   /// contact holds an edge stretched or pinches a vertex between two parts of a body, no dt helps, and the shot
   /// must not fail for it. These steps go into run.json, and the frame's quality check still sees the strain and

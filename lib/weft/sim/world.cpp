@@ -86,6 +86,22 @@ World::World(const scene::Scene& scene)
   }
 }
 
+void World::restore(const State& state, const Vec3s& warm_start,
+                    const std::vector<response::StickyZones::ZoneState>& zones) {
+  const size_t n = system_.vertex_count;
+  if (state.x.size() != n || state.v.size() != n || !(warm_start.empty() || warm_start.size() == n))
+    throw InputError("the checkpoint holds " + std::to_string(state.x.size()) + " vertices, the scene " +
+                     std::to_string(n));
+  sticky_.restore(zones);
+  state_ = state;
+  warm_start_ = warm_start;
+  forces_.elastic(state_.x, f_elastic_);  // as the last step left it: a function of the positions
+}
+
+void World::begin_frame() {
+  if (self_contact_) self_contact_->restart();
+}
+
 void World::prepare(double t0, double t1) {
   if (obstacles_.empty()) return;
   const Box3 box = reach(t1 - t0);

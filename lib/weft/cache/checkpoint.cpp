@@ -1,0 +1,175 @@
+#include "weft/cache/checkpoint.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "weft/cache/atomic_file.hpp"
+#include "weft/core/error.hpp"
+
+namespace weft::cache {
+namespace {
+
+constexpr char kMagic[8] = {'W', 'E', 'F', 'T', 'C', 'K', 'P', 'T'};
+constexpr std::uint32_t kVersion = 1;
+
+class Out {
+ public:
+  template <class T>
+  void put(const T& value) {
+    bytes_.append(reinterpret_cast<const char*>(&value), sizeof(T));
+  }
+  void put_string(const std::string& s) {
+    put<std::uint64_t>(s.size());
+    bytes_ += s;
+  }
+  void put_vectors(const Vec3s& x) {
+    put<std::uint64_t>(x.size());
+    for (const Vec3& p : x) put(p.x()), put(p.y()), put(p.z());
+  }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+class In {
+ public:
+  In(const std::string& bytes, const std::string& path) : bytes_(bytes), path_(path) {}
+  template <class T>
+  T get() {
+    need(sizeof(T));
+    T value;
+    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return value;
+  }
+  std::uint64_t count(std::size_t item_bytes) {
+    const std::uint64_t n = get<std::uint64_t>();
+    if (item_bytes > 0 && n > (bytes_.size() - at_) / item_bytes) damaged();
+    return n;
+  }
+  std::string get_string() {
+    const std::uint64_t n = count(1);
+    std::string s = bytes_.substr(at_, n);
+    at_ += n;
+    return s;
+  }
+  Vec3s get_vectors() {
+    Vec3s x(count(3 * sizeof(double)));
+    for (Vec3& p : x) {
+      const double a = get<double>(), b = get<double>(), c = get<double>();
+      p = Vec3(a, b, c);
+    }
+    return x;
+  }
+  bool is_done() const { return at_ == bytes_.size(); }
+  [[noreturn]] void damaged() const {
+    throw IoError("checkpoint '" + path_ + "' is damaged (its contents do not parse)");
+  }
+
+ private:
+  void need(std::size_t n) const {
+    if (bytes_.size() - at_ < n) damaged();
+  }
+  const std::string& bytes_;
+  std::string path_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace
+
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t hash) {
+  for (unsigned char c : bytes) hash = (hash ^ c) * 1099511628211ull;
+  return hash;
+}
+
+std::string hex_hash(std::uint64_t hash) {
+  static const char* digits = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, hash >>= 4) s[i] = digits[hash & 15];
+  return s;
+}
+
+void write_checkpoint(const std::string& path, const Checkpoint& c) {
+  Out payload;
+  payload.put<std::int32_t>(c.frame);
+  payload.put(c.time);
+  payload.put(c.dt);
+  payload.put_string(c.scene_hash);
+  payload.put_string(c.weft_version);
+  payload.put_vectors(c.x);
+  payload.put_vectors(c.v);
+  payload.put_vectors(c.warm_start);
+  payload.put<std::uint64_t>(c.zones.size());
+  for (const ZoneCheckpoint& z : c.zones) {
+    payload.put<std::uint8_t>(z.is_bound);
+    payload.put<std::uint64_t>(z.triangle.size());
+    for (std::size_t i = 0; i < z.triangle.size(); ++i) {
+      payload.put<std::int32_t>(z.triangle[i]);
+      for (int k = 0; k < 3; ++k) payload.put(z.barycentric[i][k]);
+      for (int k = 0; k < 3; ++k) payload.put(z.local[i][k]);
+      payload.put<std::uint8_t>(z.is_broken[i]);
+    }
+  }
+  Out file;
+  file.bytes().append(kMagic, sizeof kMagic);
+  file.put(kVersion);
+  file.put<std::uint64_t>(payload.bytes().size());
+  file.bytes() += payload.bytes();
+  file.put(fnv1a(payload.bytes()));
+  detail::write_file_atomically(path, file.bytes());
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw IoError("cannot read checkpoint '" + path + "': " + std::strerror(errno));
+  std::ostringstream text;
+  text << f.rdbuf();
+  const std::string bytes = text.str();
+  const std::size_t head = sizeof kMagic + sizeof(std::uint32_t) + sizeof(std::uint64_t);
+  if (bytes.size() < head || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw IoError("'" + path + "' is not a weft checkpoint");
+  In header(bytes, path);
+  for (std::size_t i = 0; i < sizeof kMagic; ++i) header.get<char>();
+  const std::uint32_t version = header.get<std::uint32_t>();
+  if (version != kVersion)
+    throw IoError("checkpoint '" + path + "' has format version " + std::to_string(version) + "; this build reads " +
+                  std::to_string(kVersion));
+  const std::uint64_t size = header.get<std::uint64_t>();
+  if (bytes.size() != head + size + sizeof(std::uint64_t))
+    throw IoError("checkpoint '" + path + "' is truncated or has trailing bytes");
+  const std::string payload_bytes = bytes.substr(head, size);
+  std::uint64_t stored;
+  std::memcpy(&stored, bytes.data() + head + size, sizeof stored);
+  if (stored != fnv1a(payload_bytes)) throw IoError("checkpoint '" + path + "' is damaged (its hash does not match)");
+  In in(payload_bytes, path);
+  Checkpoint c;
+  c.frame = in.get<std::int32_t>();
+  c.time = in.get<double>();
+  c.dt = in.get<double>();
+  c.scene_hash = in.get_string();
+  c.weft_version = in.get_string();
+  c.x = in.get_vectors();
+  c.v = in.get_vectors();
+  c.warm_start = in.get_vectors();
+  c.zones.resize(in.count(1));
+  for (ZoneCheckpoint& z : c.zones) {
+    z.is_bound = in.get<std::uint8_t>() != 0;
+    const std::uint64_t n = in.count(4 + 6 * sizeof(double) + 1);
+    z.triangle.resize(n);
+    z.barycentric.resize(n);
+    z.local.resize(n);
+    z.is_broken.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      z.triangle[i] = in.get<std::int32_t>();
+      for (int k = 0; k < 3; ++k) z.barycentric[i][k] = in.get<double>();
+      for (int k = 0; k < 3; ++k) z.local[i][k] = in.get<double>();
+      z.is_broken[i] = static_cast<char>(in.get<std::uint8_t>());
+    }
+  }
+  if (!in.is_done()) in.damaged();
+  return c;
+}
+
+}  // namespace weft::cache
