@@ -1,5 +1,6 @@
 #include "weft/cache/hdf5_reader.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 
@@ -290,6 +291,16 @@ Tris Hdf5Reader::triangles(int cloth) const {
   if (!triangles.empty() &&
       H5Dread(c.triangles.get(), H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, triangles.data()) < 0) {
     impl_->fail_read(full_name);
+  }
+  // weft writes triangles of distinct vertices within the cloth (mesh import rejects any other): the rest is damage.
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const Tri& tri = triangles[t];
+    const bool is_in_range = std::all_of(tri.begin(), tri.end(), [&](int i) { return 0 <= i && i < c.vertex_count; });
+    if (!is_in_range || tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
+      impl_->damaged(full_name + ": triangle " + std::to_string(t) + " is (" + std::to_string(tri[0]) + " " +
+                     std::to_string(tri[1]) + " " + std::to_string(tri[2]) + "), expected 3 distinct vertices in 0.." +
+                     std::to_string(c.vertex_count - 1));
+    }
   }
   return triangles;
 }

@@ -39,7 +39,7 @@ class Hdf5Reader {
   int cloth_index(const std::string& name) const;
   /// vertex count of cloth `cloth`
   int vertex_count(int cloth) const;
-  /// triangles of cloth `cloth`, 0-based vertex indices
+  /// triangles of cloth `cloth`, 0-based vertex indices; IoError (damaged) for one outside 0..V-1 or repeating a vertex
   Tris triangles(int cloth) const;
   /// positions of cloth `cloth` at frame index `frame_index` (0 <= index < frame_count()), #V x 3, m
   Vec3s positions(int cloth, int frame_index) const;
