@@ -21,8 +21,28 @@ struct CcdArgs {
   double tolerance = 1e-6;         ///< codomain tolerance of the inclusion test, m (collide::CcdSettings)
 };
 
+/// `weft diff A B`: arguments (README.md, "Commands")
+struct DiffArgs {
+  std::string a;         ///< reference cache
+  std::string b;         ///< cache compared with it
+  double tol_abs = 0.0;  ///< m
+  double tol_rel = 0.0;  ///< per metre of A's bounding-box diagonal
+  std::string frames;    ///< "A:B" or empty
+};
+
+/// `weft export CACHE --obj DIR`: arguments
+struct ExportArgs {
+  std::string cache;
+  std::string dir;     ///< files go to <dir>/obj/, as a run's output.obj
+  std::string frames;  ///< "A:B" or empty
+};
+
 int run_command(const RunArgs& args);
 int check_command(const std::string& scene);
 int ccd_command(const CcdArgs& args);
+/// 0 within tolerance, 1 over, 2 incompatible caches or bad usage, 3 unreadable cache
+int diff_command(const DiffArgs& args);
+/// 0 written, 2 a frame not in the cache or bad usage, 3 unreadable cache or unwritable folder
+int export_command(const ExportArgs& args);
 
 }  // namespace weft::app

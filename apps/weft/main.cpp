@@ -35,6 +35,21 @@ int main(int argc, char** argv) {
   ccd_cmd->add_option("--tolerance", ccd.tolerance, "codomain tolerance, m (default 1e-6): smaller, fewer false alarms")
       ->check(CLI::PositiveNumber);
 
+  weft::app::DiffArgs diff;
+  CLI::App* diff_cmd = app.add_subcommand("diff", "compare the vertex positions of two caches frame by frame");
+  diff_cmd->add_option("a", diff.a, "reference cache (.h5)")->required();
+  diff_cmd->add_option("b", diff.b, "cache to compare with it (.h5)")->required();
+  diff_cmd->add_option("--tol-abs", diff.tol_abs, "allowed max deviation, m (default 0)");
+  diff_cmd->add_option("--tol-rel", diff.tol_rel,
+                       "allowed max deviation per metre of A's bounding-box diagonal (default 0)");
+  diff_cmd->add_option("--frames", diff.frames, "compare frames A:B only (each in both caches)");
+
+  weft::app::ExportArgs export_args;
+  CLI::App* export_cmd = app.add_subcommand("export", "write a cache's frames as an OBJ sequence");
+  export_cmd->add_option("cache", export_args.cache, "cache (.h5)")->required();
+  export_cmd->add_option("--obj", export_args.dir, "output directory: writes DIR/obj/<cloth>.<frame>.obj")->required();
+  export_cmd->add_option("--frames", export_args.frames, "export frames A:B only");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,6 +64,8 @@ int main(int argc, char** argv) {
   if (*run_cmd) return weft::app::run_command(run);
   if (*check_cmd) return weft::app::check_command(check_scene);
   if (*ccd_cmd) return weft::app::ccd_command(ccd);
+  if (*diff_cmd) return weft::app::diff_command(diff);
+  if (*export_cmd) return weft::app::export_command(export_args);
   std::cerr << app.help();
   return int(ExitCode::kBadInput);
 }
