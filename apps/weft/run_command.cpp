@@ -6,6 +6,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -98,6 +99,16 @@ int run_command(const RunArgs& args) {
     options.is_resume = args.is_resume;
     options.checkpoint_every = args.checkpoint_every;
     describe_run(scene, args, options);
+    // Crash tests: WEFT_TEST_KILL=<point>:<frame> makes the process kill itself with SIGKILL there (sim/run.hpp).
+    if (const char* kill_at = std::getenv("WEFT_TEST_KILL")) {
+      const std::string spec = kill_at;
+      const auto colon = spec.rfind(':');
+      const std::string point = spec.substr(0, colon);
+      const int frame = colon == std::string::npos ? -1 : std::atoi(spec.c_str() + colon + 1);
+      options.fault = [point, frame](const std::string& at, int f) {
+        if (at == point && f == frame) std::raise(SIGKILL);
+      };
+    }
     g_stop.store(false);
     options.stop = &g_stop;
     std::signal(SIGTERM, on_stop_signal);

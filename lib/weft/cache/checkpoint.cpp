@@ -104,11 +104,13 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   payload.put<std::uint64_t>(c.zones.size());
   for (const ZoneCheckpoint& z : c.zones) {
     payload.put<std::uint8_t>(z.is_bound);
-    payload.put<std::uint64_t>(z.triangle.size());
-    for (std::size_t i = 0; i < z.triangle.size(); ++i) {
-      payload.put<std::int32_t>(z.triangle[i]);
-      for (int k = 0; k < 3; ++k) payload.put(z.barycentric[i][k]);
-      for (int k = 0; k < 3; ++k) payload.put(z.local[i][k]);
+    // Every point, bound or not (an unbound zone's bindings are written as zeros).
+    const bool has_bindings = !z.triangle.empty();
+    payload.put<std::uint64_t>(z.is_broken.size());
+    for (std::size_t i = 0; i < z.is_broken.size(); ++i) {
+      payload.put<std::int32_t>(has_bindings ? z.triangle[i] : -1);
+      for (int k = 0; k < 3; ++k) payload.put(has_bindings ? z.barycentric[i][k] : 0.0);
+      for (int k = 0; k < 3; ++k) payload.put(has_bindings ? z.local[i][k] : 0.0);
       payload.put<std::uint8_t>(z.is_broken[i]);
     }
   }
@@ -167,6 +169,7 @@ Checkpoint read_checkpoint(const std::string& path) {
       for (int k = 0; k < 3; ++k) z.local[i][k] = in.get<double>();
       z.is_broken[i] = static_cast<char>(in.get<std::uint8_t>());
     }
+    if (!z.is_bound) z.triangle.clear(), z.barycentric.clear(), z.local.clear();
   }
   if (!in.is_done()) in.damaged();
   return c;

@@ -8,6 +8,8 @@
 //   /cloths/<name>/triangles   int32   [T x 3]      vertex indices of each triangle, 0-based
 //   /cloths/<name>/positions   float64 [F x V x 3]  vertex positions, m; extendable along frames, one frame per chunk
 //   /stats/<column>            float64 [F]          per-frame statistics, present when the run wrote any
+//   /meta/scene, resolved_scene, weft_version, build, command_line   UTF-8 strings (scalar): what wrote the cache
+//   /meta/asset_paths, asset_hashes                                  UTF-8 strings [A]: the files the scene read
 //
 // Complete frames: the length F of /frames is the number of complete frames. For each frame the writer writes
 // positions and statistics first, then /times, then /frames, then flushes the file; a run killed while writing a

@@ -331,6 +331,34 @@ Vec3s Hdf5Reader::positions(int cloth, int frame_index) const {
 
 const std::vector<std::string>& Hdf5Reader::stat_names() const { return impl_->stat_names; }
 
+std::vector<std::string> Hdf5Reader::meta(const std::string& name) const {
+  const Impl& m = *impl_;
+  const std::string full_name = "/meta/" + name;
+  if (H5Lexists(m.file.get(), "meta", H5P_DEFAULT) <= 0) return {};
+  const Hid group(H5Gopen2(m.file.get(), "meta", H5P_DEFAULT), H5Gclose);
+  if (!group.is_valid()) m.fail_read("/meta");
+  if (H5Lexists(group.get(), name.c_str(), H5P_DEFAULT) <= 0) return {};
+  const Hid dataset = m.open_dataset(group.get(), name, full_name);
+  const Hid space(H5Dget_space(dataset.get()), H5Sclose);
+  const Hid type(H5Dget_type(dataset.get()), H5Tclose);
+  if (!space.is_valid() || !type.is_valid()) m.fail_read(full_name);
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) <= 0)
+    m.damaged(full_name + " is not a variable-length string");
+  const hssize_t count = H5Sget_simple_extent_npoints(space.get());
+  if (count < 0) m.fail_read(full_name);
+  std::vector<char*> values(static_cast<std::size_t>(count), nullptr);
+  const Hid memory_type(H5Tcopy(H5T_C_S1), H5Tclose);
+  if (!memory_type.is_valid() || H5Tset_size(memory_type.get(), H5T_VARIABLE) < 0 ||
+      H5Tset_cset(memory_type.get(), H5T_CSET_UTF8) < 0)
+    m.fail_read(full_name);
+  if (count > 0 && H5Dread(dataset.get(), memory_type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    m.fail_read(full_name);
+  std::vector<std::string> out;
+  for (char* v : values) out.emplace_back(v != nullptr ? v : "");
+  if (count > 0) H5Dvlen_reclaim(memory_type.get(), space.get(), H5P_DEFAULT, values.data());
+  return out;
+}
+
 std::vector<double> Hdf5Reader::stat(const std::string& name) const {
   for (std::size_t i = 0; i < impl_->stat_names.size(); ++i) {
     if (impl_->stat_names[i] == name) {

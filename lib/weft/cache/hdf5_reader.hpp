@@ -47,6 +47,8 @@ class Hdf5Reader {
   const std::vector<std::string>& stat_names() const;
   /// the statistics column `name`, one value per complete frame; InputError if there is no such column
   std::vector<double> stat(const std::string& name) const;
+  /// the strings of /meta/<name> (one for a scalar); empty when the cache has no such entry
+  std::vector<std::string> meta(const std::string& name) const;
 
  private:
   struct Impl;

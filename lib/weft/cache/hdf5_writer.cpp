@@ -60,6 +60,7 @@ struct Hdf5Writer::Impl {
   std::vector<double> staged_stats;
   bool is_stats_staged = false;
   int frame_count = 0;
+  std::function<void(int)> before_commit;
   bool is_broken = false;  // an earlier write failed part-way: the datasets may disagree in length
 
   Hid file_access(const std::string& what) const {
@@ -390,6 +391,10 @@ void Hdf5Writer::write_frame(int frame, double time, const std::vector<const Vec
     m.append_row(m.stat_columns[i].get(), row, H5T_NATIVE_DOUBLE, &m.staged_stats[i], what);
   }
   m.append_row(m.times.get(), row, H5T_NATIVE_DOUBLE, &time, what);
+  if (m.before_commit) {
+    m.check(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL), what);  // the frame's data on disk, uncommitted
+    m.before_commit(frame);
+  }
   const std::int32_t frame_value = frame;
   m.append_row(m.frames.get(), row, H5T_NATIVE_INT32, &frame_value, what);
   m.check(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL), what);
@@ -397,6 +402,8 @@ void Hdf5Writer::write_frame(int frame, double time, const std::vector<const Vec
   m.is_stats_staged = false;
   ++m.frame_count;
 }
+
+void Hdf5Writer::set_before_commit(std::function<void(int frame)> hook) { impl_->before_commit = std::move(hook); }
 
 void Hdf5Writer::close() {
   if (!impl_ || !impl_->file.is_valid()) return;

@@ -1,6 +1,7 @@
 #pragma once
 // Writes the HDF5 cache (layout in hdf5_layout.hpp) frame by frame, flushing after each frame so that a killed
 // run leaves every completed frame readable.
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -49,6 +50,8 @@ class Hdf5Writer {
   /// Appends per-frame statistics as named scalar columns (same order every call), one row per frame: call it
   /// before each write_frame, which commits the row; the first call, before the first frame, names the columns.
   void write_stats(const std::vector<std::pair<std::string, double>>& columns);
+  /// Called inside write_frame after the frame's data and before /frames commits it (a seam for crash tests).
+  void set_before_commit(std::function<void(int frame)> hook);
   /// Closes the file, throwing IoError if HDF5 reports an error; later calls do nothing.
   void close();
 

@@ -55,7 +55,7 @@ class FrameWriter {
  public:
   // A new cache, or with `keep` >= 0 the existing one, cut back to its first `keep` frames.
   FrameWriter(const scene::Scene& scene, const World& world, const std::string& dir, const cache::CacheMetadata& meta,
-              int keep)
+              int keep, const std::function<void(const std::string&, int)>& fault)
       : scene_(scene), dir_(dir), topologies_(topologies_of(world.system())) {
     cache::ensure_directory(dir);
     if (scene.output.obj) cache::ensure_directory(dir + "/obj");
@@ -66,6 +66,7 @@ class FrameWriter {
     } else {
       hdf5_.emplace(path, topologies_, scene.frames.fps, meta);
     }
+    if (fault) hdf5_->set_before_commit([fault](int frame) { fault("cache-write", frame); });
   }
 
   void write(const cache::FrameRecord& r, const World& world) {
@@ -161,7 +162,7 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
   }
   const std::string cache_path = dir + "/" + cache::kCacheFileName;
   const int keep = resumed && scene.output.hdf5 ? cache_frames_up_to(cache_path, from) : -1;
-  FrameWriter writer(scene, world, dir, options.meta, keep);
+  FrameWriter writer(scene, world, dir, options.meta, keep, options.fault);
   cache::RunLog log = resumed ? cache::RunLog::resume(dir + "/run.json", from) : cache::RunLog(dir + "/run.json");
   result.last_complete_frame = resumed ? from : -1;
 
@@ -200,8 +201,14 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
   // After the frame's outputs, so that a checkpoint never runs ahead of the cache.
   auto checkpoint = [&](int frame) {
     const bool is_due = options.checkpoint_every > 0 && (frame - scene.frames.start) % options.checkpoint_every == 0;
-    if (is_due || frame == options.last_frame)
-      cache::write_checkpoint(checkpoint_path, take_checkpoint(world, stepper, frame, options.scene_hash));
+    if (!is_due && frame != options.last_frame) return;
+    if (options.fault) options.fault("before-checkpoint", frame);
+    const cache::Checkpoint c = take_checkpoint(world, stepper, frame, options.scene_hash);
+    if (options.fault) {
+      cache::write_checkpoint(checkpoint_path + ".tmp", c);  // as write_checkpoint leaves it before its rename
+      options.fault("checkpoint-write", frame);
+    }
+    cache::write_checkpoint(checkpoint_path, c);
   };
 
   try {

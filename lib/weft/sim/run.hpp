@@ -22,6 +22,10 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr;  ///< set (by a signal handler) to stop after the current step
   std::string scene_hash;                   ///< identifies the scene and its assets in checkpoints
   cache::CacheMetadata meta;                ///< what the cache records about the run
+  /// Called at the points where a kill is most harmful, for crash tests: "cache-write" (a frame's data written,
+  /// not committed), "before-checkpoint" (frame committed, its checkpoint not yet written), "checkpoint-write"
+  /// (the new checkpoint written to its temporary file, not yet renamed).
+  std::function<void(const std::string& point, int frame)> fault;
 };
 
 struct RunResult {
