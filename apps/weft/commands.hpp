@@ -40,7 +40,15 @@ struct ExportArgs {
   std::string frames;  ///< "A:B" or empty
 };
 
+struct StudyArgs {
+  std::string scene;
+  std::string output_dir;  ///< empty: study/<scene stem>
+  int jobs = 1;            ///< runs at a time
+  int levels = 3;          ///< rungs of the ladder before the reference
+};
+
 int run_command(const RunArgs& args);
+int study_command(const StudyArgs& args);
 int check_command(const std::string& scene);
 int ccd_command(const CcdArgs& args);
 /// 0 within tolerance, 1 over, 2 incompatible caches or bad usage, 3 unreadable cache

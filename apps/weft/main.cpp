@@ -24,6 +24,13 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--checkpoint-every", run.checkpoint_every, "frames between checkpoints (default 1)")
       ->check(CLI::PositiveNumber);
 
+  weft::app::StudyArgs study;
+  CLI::App* study_cmd = app.add_subcommand("study", "error against run time over a ladder of accuracy settings");
+  study_cmd->add_option("scene", study.scene, "scene JSON file")->required();
+  study_cmd->add_option("-o,--output", study.output_dir, "study folder (default study/<scene stem>)");
+  study_cmd->add_option("--jobs", study.jobs, "runs at a time (default 1)")->check(CLI::PositiveNumber);
+  study_cmd->add_option("--levels", study.levels, "rungs before the reference (default 3)")->check(CLI::Range(1, 8));
+
   std::string check_scene;
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print its plan");
   check_cmd->add_option("scene", check_scene, "scene JSON file")->required();
@@ -68,6 +75,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
   if (*run_cmd) return weft::app::run_command(run);
   if (*check_cmd) return weft::app::check_command(check_scene);
+  if (*study_cmd) return weft::app::study_command(study);
   if (*ccd_cmd) return weft::app::ccd_command(ccd);
   if (*diff_cmd) return weft::app::diff_command(diff);
   if (*export_cmd) return weft::app::export_command(export_args);

@@ -1,0 +1,168 @@
+// weft study: the scene on a ladder of accuracy settings, each run a child `weft run`, compared with the finest.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "commands.hpp"
+#include "errors.hpp"
+#include "weft/cache/atomic_file.hpp"
+#include "weft/cache/ensure_directory.hpp"
+#include "weft/core/error.hpp"
+#include "weft/scene/load.hpp"
+#include "weft/sim/study.hpp"
+#include "weft/sim/world.hpp"
+
+extern char** environ;
+
+namespace weft::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The scene text with the rung's settings, its outputs in the cache only, and asset paths made absolute so the
+// variant file works from the study folder.
+std::string variant_text(const scene::Scene& scene, const sim::StudyRun& run) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(scene.text);
+  j["solver"]["dt_max"] = run.dt_max;
+  j["solver"]["cg_tolerance"] = run.cg_tolerance;
+  if (j["solver"].contains("dt_min") && j["solver"]["dt_min"].get<double>() > run.dt_max)
+    j["solver"]["dt_min"] = run.dt_max;
+  j["output"] = {{"hdf5", true}, {"obj", false}};
+  const fs::path base = fs::absolute(fs::path(scene.path).parent_path());
+  const auto absolute = [&](nlohmann::ordered_json& mesh) {
+    for (const char* key : {"file", "pattern"})
+      if (mesh.is_object() && mesh.contains(key) && mesh[key].is_string() &&
+          fs::path(mesh[key].get<std::string>()).is_relative())
+        mesh[key] = (base / mesh[key].get<std::string>()).lexically_normal().string();
+  };
+  for (auto& c : j["cloths"])
+    if (c.contains("mesh")) absolute(c["mesh"]);
+  if (j.contains("obstacles"))
+    for (auto& o : j["obstacles"])
+      if (o.contains("shape") && o["shape"].contains("mesh")) absolute(o["shape"]["mesh"]);
+  return j.dump(2) + "\n";
+}
+
+// Starts `weft run` on a variant; the child's output goes to its log.
+pid_t spawn_run(const std::string& scene, const std::string& out, int threads, const std::string& log) {
+  std::vector<std::string> args = {"/proc/self/exe", "run", scene, "-o", out, "--threads", std::to_string(threads)};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = -1;
+  const int error = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) throw IoError("cannot start a study run: " + std::string(std::strerror(error)));
+  return pid;
+}
+
+// Wall time, substeps and the worst penetration and self-intersection count of a finished run, from its run.json.
+void read_log(const std::string& path, sim::StudyResult& r) {
+  std::ifstream f(path);
+  if (!f) return;
+  const nlohmann::json log = nlohmann::json::parse(f, nullptr, false);
+  if (log.is_discarded()) return;
+  r.wall_seconds = log["totals"].value("wall_seconds", 0.0);
+  r.substeps = log["totals"].value("substeps", 0LL);
+  for (const auto& frame : log["frames"]) {
+    r.max_penetrating = std::max(r.max_penetrating, frame.value("penetrating_vertices", 0));
+    if (frame.contains("self_intersections"))
+      r.max_self_intersections = std::max(r.max_self_intersections, frame["self_intersections"].get<int>());
+  }
+}
+
+}  // namespace
+
+int study_command(const StudyArgs& args) {
+  return guarded(args.scene, [&] {
+    const scene::Scene scene = scene::load_scene(args.scene);
+    const sim::World world(scene);
+    const double dt = std::min(scene.solver.dt_max, world.stable_dt());
+    const std::vector<sim::StudyRun> ladder = sim::study_ladder(dt, scene.solver.cg_tolerance, args.levels);
+    const std::string dir = args.output_dir.empty() ? "study/" + fs::path(args.scene).stem().string() : args.output_dir;
+    cache::ensure_directory(dir);
+    cache::ensure_directory(dir + "/runs");
+    const int cores = std::max(1u, std::thread::hardware_concurrency());
+    const int jobs = std::max(1, args.jobs), threads = std::max(1, cores / jobs);
+    std::printf("study of %s: %zu runs (dt %.4g s down to %.4g s), %d at a time, %d threads each, in %s\n",
+                args.scene.c_str(), ladder.size(), ladder.front().dt_max, ladder.back().dt_max, jobs, threads,
+                dir.c_str());
+    std::fflush(stdout);
+    // The reference first: it takes longest, and the others fill the remaining slots.
+    std::vector<size_t> order(ladder.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = (k + ladder.size() - 1) % ladder.size();
+    std::vector<sim::StudyResult> results(ladder.size());
+    std::map<pid_t, size_t> running;
+    size_t next = 0;
+    while (next < order.size() || !running.empty()) {
+      while (next < order.size() && int(running.size()) < jobs) {
+        const size_t k = order[next++];
+        const std::string base = dir + "/runs/" + ladder[k].name;
+        cache::detail::write_file_atomically(base + ".json", variant_text(scene, ladder[k]));
+        results[k].run = ladder[k];
+        running[spawn_run(base + ".json", base, threads, base + ".log")] = k;
+      }
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, 0);
+      if (pid < 0) throw IoError("waiting for a study run: " + std::string(std::strerror(errno)));
+      const auto it = running.find(pid);
+      if (it == running.end()) continue;
+      sim::StudyResult& r = results[it->second];
+      r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      const std::string base = dir + "/runs/" + r.run.name;
+      read_log(base + "/run.json", r);
+      std::printf("  %-18s exit %d  %.2f s  %lld substeps\n", r.run.name.c_str(), r.exit_code, r.wall_seconds,
+                  r.substeps);
+      std::fflush(stdout);
+      running.erase(it);
+    }
+    const sim::StudyResult& reference = results.back();
+    if (reference.exit_code != 0 && reference.exit_code != 4)
+      throw SimulationError("the reference run failed (exit " + std::to_string(reference.exit_code) + "); see " + dir +
+                                "/runs/" + reference.run.name + ".log",
+                            0, 0.0, "study");
+    const std::string reference_cache = dir + "/runs/" + reference.run.name + "/cache.h5";
+    bool is_complete = true;
+    for (sim::StudyResult& r : results) {
+      if (r.run.is_reference) continue;
+      if (r.exit_code != 0 && r.exit_code != 4) {
+        is_complete = false;
+        r.max_deviation = r.max_relative = r.rms_deviation = r.rms_relative = INFINITY;
+        continue;
+      }
+      sim::add_errors(cache::diff_caches(reference_cache, dir + "/runs/" + r.run.name + "/cache.h5", {}), r);
+    }
+    sim::mark_pareto(results);
+    cache::detail::write_file_atomically(dir + "/study.csv", sim::study_csv(results));
+    cache::detail::write_file_atomically(
+        dir + "/study.svg", sim::study_svg(results, "weft study: " + fs::path(args.scene).filename().string()));
+    std::printf("\n%-20s %10s %9s %8s %10s %12s %12s %10s %6s %6s %6s\n", "run", "dt_max_s", "cg_tol", "wall_s",
+                "substeps", "max_dev_m", "rms_dev_m", "max_rel_%", "pen", "self", "front");
+    for (const sim::StudyResult& r : results)
+      std::printf("%-20s %10.4g %9.2g %8.2f %10lld %12.3e %12.3e %10.4f %6d %6d %6s\n", r.run.name.c_str(),
+                  r.run.dt_max, r.run.cg_tolerance, r.wall_seconds, r.substeps, r.max_deviation, r.rms_deviation,
+                  100.0 * r.max_relative, r.max_penetrating, r.max_self_intersections,
+                  r.run.is_reference ? "ref"
+                  : r.is_pareto      ? "yes"
+                                     : "");
+    std::printf("\nwrote %s/study.csv and %s/study.svg\n", dir.c_str(), dir.c_str());
+    return is_complete ? 0 : int(ExitCode::kSimulationFailed);
+  });
+}
+
+}  // namespace weft::app

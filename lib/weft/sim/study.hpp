@@ -1,0 +1,48 @@
+#pragma once
+// `weft study`: error against run time. A ladder of accuracy settings, each run compared with a reference run at a
+// finer setting; the table, its CSV and a log-log plot with the Pareto front.
+#include <string>
+#include <vector>
+
+#include "weft/cache/cache_diff.hpp"
+
+namespace weft::sim {
+
+/// One run of the ladder.
+struct StudyRun {
+  std::string name;     ///< e.g. "dt/4"; file and folder name
+  double dt_max = 0.0;  ///< s
+  double cg_tolerance = 0.0;
+  bool is_reference = false;
+};
+
+/// Rungs j = 0..levels-1 with dt_max = dt / 2^j and cg_tolerance = tolerance / 2^j, then the reference two halvings
+/// past the last rung. `dt` (s) is the step the scene takes now (min of dt_max and the stability limit), so that
+/// every rung changes the step.
+std::vector<StudyRun> study_ladder(double dt, double cg_tolerance, int levels);
+
+/// What one run gave.
+struct StudyResult {
+  StudyRun run;
+  int exit_code = 0;
+  double wall_seconds = 0.0;
+  long long substeps = 0;
+  double max_deviation = 0.0;       ///< m, over all frames and vertices, against the reference
+  double rms_deviation = 0.0;       ///< m, over all frames and vertices
+  double max_relative = 0.0;        ///< max over frames of the frame's max deviation / the reference's box diagonal
+  double rms_relative = 0.0;        ///< rms_deviation / the mean box diagonal
+  int max_penetrating = 0;          ///< largest penetrating_vertices of a frame
+  int max_self_intersections = -1;  ///< largest self_intersections of a frame; -1 without self-collision
+  bool is_pareto = false;           ///< no other run is both faster and more accurate
+};
+
+/// Folds a frame-by-frame comparison with the reference into `r` (deviations and relative ones).
+void add_errors(const cache::CacheDiff& d, StudyResult& r);
+/// Marks the runs no other (non-reference, finished) run beats in both wall time and max deviation.
+void mark_pareto(std::vector<StudyResult>& results);
+/// study.csv: a header and one row per run.
+std::string study_csv(const std::vector<StudyResult>& results);
+/// A log-log SVG of max relative deviation against wall time: one labelled point per run, the front joined.
+std::string study_svg(const std::vector<StudyResult>& results, const std::string& title);
+
+}  // namespace weft::sim

@@ -1,0 +1,62 @@
+// The study's ladder, Pareto front and outputs, on made-up results.
+#include "weft/sim/study.hpp"
+
+#include <gtest/gtest.h>
+
+namespace weft::sim {
+namespace {
+
+TEST(Study, LadderHalvesDtAndToleranceAndEndsWithAFinerReference) {
+  const std::vector<StudyRun> l = study_ladder(0.004, 1e-5, 3);
+  ASSERT_EQ(l.size(), 4u);
+  EXPECT_EQ(l[0].name, "dt");
+  EXPECT_EQ(l[2].name, "dt_4");
+  EXPECT_DOUBLE_EQ(l[2].dt_max, 0.001);  // powers of two: exact
+  EXPECT_DOUBLE_EQ(l[2].cg_tolerance, 2.5e-6);
+  EXPECT_TRUE(l[3].is_reference);
+  EXPECT_DOUBLE_EQ(l[3].dt_max, 0.004 / 16);  // two halvings past the last rung
+}
+
+TEST(Study, ParetoFrontKeepsRunsNoOtherBeatsInTimeAndError) {
+  std::vector<StudyResult> r(5);
+  const double time[] = {1, 2, 3, 4, 10}, error[] = {5, 2, 3, 1, 0};
+  for (int k = 0; k < 5; ++k) {
+    r[k].run.name = "r" + std::to_string(k);
+    r[k].wall_seconds = time[k];
+    r[k].max_deviation = error[k];
+    r[k].max_relative = error[k] / 10.0;  // the plot shows relative deviations
+  }
+  r[4].run.is_reference = true;
+  mark_pareto(r);
+  EXPECT_TRUE(r[0].is_pareto);  // fastest
+  EXPECT_TRUE(r[1].is_pareto);
+  EXPECT_FALSE(r[2].is_pareto);  // slower and worse than r1
+  EXPECT_TRUE(r[3].is_pareto);   // most accurate
+  EXPECT_FALSE(r[4].is_pareto);  // the reference is not a candidate
+  const std::string csv = study_csv(r);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);  // header + 5 rows
+  const std::string svg = study_svg(r, "t");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("<polyline"), std::string::npos);  // the front is drawn
+}
+
+TEST(Study, ErrorsFoldOverFramesAndANonFiniteFrameIsInfinite) {
+  cache::CacheDiff d;
+  d.frames.resize(2);
+  d.frames[0].max_deviation = 0.003, d.frames[0].rms_deviation = 0.001, d.frames[0].diagonal = 2.0;
+  d.frames[0].max_relative = 0.0015;
+  d.frames[1].max_deviation = 0.001, d.frames[1].rms_deviation = 0.002, d.frames[1].diagonal = 2.0;
+  d.frames[1].max_relative = 0.0005;
+  StudyResult r;
+  add_errors(d, r);
+  EXPECT_DOUBLE_EQ(r.max_deviation, 0.003);
+  EXPECT_DOUBLE_EQ(r.max_relative, 0.0015);
+  EXPECT_NEAR(r.rms_deviation, std::sqrt((1e-6 + 4e-6) / 2), 1e-15);  // round-off of a 2-term mean
+  EXPECT_NEAR(r.rms_relative, r.rms_deviation / 2.0, 1e-15);
+  d.frames[1].non_finite = 1;
+  add_errors(d, r);
+  EXPECT_TRUE(std::isinf(r.max_deviation));
+}
+
+}  // namespace
+}  // namespace weft::sim
