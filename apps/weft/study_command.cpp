@@ -34,6 +34,7 @@ namespace fs = std::filesystem;
 // variant file works from the study folder.
 std::string variant_text(const scene::Scene& scene, const sim::StudyRun& run) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(scene.text);
+  j["solver"]["integrator"] = run.integrator;
   j["solver"]["dt_max"] = run.dt_max;
   j["solver"]["cg_tolerance"] = run.cg_tolerance;
   if (j["solver"].contains("dt_min") && j["solver"]["dt_min"].get<double>() > run.dt_max)
@@ -91,9 +92,18 @@ void read_log(const std::string& path, sim::StudyResult& r) {
 int study_command(const StudyArgs& args) {
   return guarded(args.scene, [&] {
     const scene::Scene scene = scene::load_scene(args.scene);
-    const sim::World world(scene);
-    const double dt = std::min(scene.solver.dt_max, world.stable_dt());
-    const std::vector<sim::StudyRun> ladder = sim::study_ladder(dt, scene.solver.cg_tolerance, args.levels);
+    // Each integrator's ladder starts at the step it takes now; the reference is the finest Bridson 2003 run.
+    const auto step_of = [&](scene::Integrator integrator) {
+      scene::Scene s = scene;
+      s.solver.integrator = integrator;
+      const sim::World world(s);
+      return std::min(s.solver.dt_max, world.stable_dt());
+    };
+    std::vector<sim::StudyRun> ladder = sim::study_ladder(
+        step_of(scene::Integrator::kBackwardEuler), scene.solver.cg_tolerance, args.levels, "backward_euler", false);
+    for (const sim::StudyRun& r :
+         sim::study_ladder(step_of(scene::Integrator::kBridson2003), scene.solver.cg_tolerance, args.levels))
+      ladder.push_back(r);
     const std::string dir = args.output_dir.empty() ? "study/" + fs::path(args.scene).stem().string() : args.output_dir;
     cache::ensure_directory(dir);
     cache::ensure_directory(dir + "/runs");

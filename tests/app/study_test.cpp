@@ -26,21 +26,23 @@ TEST(StudyCli, ErrorFallsWithRunTimeAndTheOutputsAreWritten) {
   std::ifstream csv(dir / "study" / "study.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line.rfind("name,dt_max_s,cg_tolerance,is_reference,exit_code,wall_seconds", 0), 0u) << line;
-  std::vector<double> error;
+  EXPECT_EQ(line.rfind("name,integrator,dt_max_s,cg_tolerance,is_reference,exit_code,wall_seconds", 0), 0u) << line;
+  std::vector<double> error, be_error;  // per rung, Bridson 2003 and backward Euler
   while (std::getline(csv, line)) {
     std::vector<std::string> cell;
     std::stringstream s(line);
     for (std::string c; std::getline(s, c, ',');) cell.push_back(c);
-    ASSERT_EQ(cell.size(), 14u) << line;
-    EXPECT_EQ(cell[4], "0") << line;  // exit code
-    if (cell[3] == "0") error.push_back(std::stod(cell[7]));
+    ASSERT_EQ(cell.size(), 15u) << line;
+    EXPECT_EQ(cell[5], "0") << line;  // exit code
+    if (cell[4] == "0") (cell[1] == "backward_euler" ? be_error : error).push_back(std::stod(cell[8]));
   }
   ASSERT_EQ(error.size(), 3u);
   // Halving dt and the solver tolerance lowers the max deviation from the reference each time.
   EXPECT_GT(error[0], error[1]);
   EXPECT_GT(error[1], error[2]);
   EXPECT_GT(error[2], 0.0);
+  ASSERT_EQ(be_error.size(), 3u);
+  EXPECT_GT(be_error[0], be_error[2]);  // backward Euler converges to the reference too
   std::ifstream svg(dir / "study" / "study.svg");
   std::stringstream text;
   text << svg.rdbuf();

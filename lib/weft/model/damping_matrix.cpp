@@ -79,7 +79,7 @@ DampingMatrix::DampingMatrix(const ClothSystem& s) : system_(s) {
   edge_block_.assign(s.edges.size(), Mat3::Zero());
 }
 
-void DampingMatrix::assemble(const std::vector<Mat32>& deformation) {
+void DampingMatrix::assemble(const std::vector<Mat32>& deformation, double stiffness_time) {
   const ClothSystem& s = system_;
   auto sum_terms = [&](const std::vector<int>& start, const std::vector<Contribution>& terms, size_t k) {
     Mat3 sum = Mat3::Zero();
@@ -89,7 +89,7 @@ void DampingMatrix::assemble(const std::vector<Mat32>& deformation) {
       const Vec2 g1 = t.dm_inv.row(0).transpose(), g2 = t.dm_inv.row(1).transpose();
       const Vec2 g[3] = {-(g1 + g2), g1, g2};
       const Mat32& f = deformation[q.triangle];
-      const Mat32 fk = (t.area * t.damping) * (f * corner_stiffness(t, g[q.a], g[q.b]));
+      const Mat32 fk = (t.area * (t.damping + stiffness_time)) * (f * corner_stiffness(t, g[q.a], g[q.b]));
       sum.noalias() += fk * f.transpose();
     }
     return sum;

@@ -17,8 +17,10 @@ class DampingMatrix {
   /// The sparsity of the system: its vertices and edges.
   explicit DampingMatrix(const ClothSystem& system);
 
-  /// Assembles D (N s/m) from the triangles' deformation gradients F (#T, at the linearisation positions).
-  void assemble(const std::vector<Mat32>& deformation);
+  /// Assembles D (N s/m) from the triangles' deformation gradients F (#T, at the linearisation positions). With
+  /// `stiffness_time` h (s) > 0 each triangle's time constant tau becomes tau + h: the matrix then also holds h times
+  /// the membrane's Gauss-Newton stiffness K = sum area F C F^T (D = tau K), as a backward Euler step needs.
+  void assemble(const std::vector<Mat32>& deformation, double stiffness_time = 0.0);
   /// out = D v, the negative of the damping forces for velocities v (m/s).
   void multiply(const Vec3s& v, Vec3s& out) const;
   /// Row i of D v, for solvers that fuse the product into their own loops.

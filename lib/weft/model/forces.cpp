@@ -43,9 +43,15 @@ void InternalForces::elastic(const Vec3s& x, Vec3s& f) {
   gather(f);
 }
 
+void InternalForces::set_stiffness_time(double seconds) {
+  if (seconds != stiffness_time_) is_assembled_ = false;
+  stiffness_time_ = seconds;
+}
+
 void InternalForces::damping(const Vec3s& v, Vec3s& f) {
-  if (!is_assembled_) damping_matrix_.assemble(deformation_);
-  is_assembled_ = true;
+  if (!is_assembled_ || !is_plain_) damping_matrix_.assemble(deformation_);
+  is_assembled_ = stiffness_time_ == 0.0;  // reassembled with the stiffness on the solve's next use
+  is_plain_ = true;
   damping_matrix_.multiply(v, f);
   for (Vec3& x : f) x = -x;
 }
@@ -83,8 +89,9 @@ void InternalForces::gather_into(Vec3s& f, bool has_triangles, bool has_hinges) 
 }
 
 const DampingMatrix& InternalForces::damping_matrix() {
-  if (!is_assembled_) damping_matrix_.assemble(deformation_);
+  if (!is_assembled_) damping_matrix_.assemble(deformation_, stiffness_time_);
   is_assembled_ = true;
+  is_plain_ = stiffness_time_ == 0.0;
   return damping_matrix_;
 }
 

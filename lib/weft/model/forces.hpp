@@ -24,8 +24,12 @@ class InternalForces {
   /// stiffness is ~1e-5 of the mass term for fabrics, so the step treats it explicitly, within the stability
   /// bound of max_bending_damping_rate().
   void bending_damping(const Vec3s& v, Vec3s& f);
-  /// The membrane damping matrix D assembled at the last elastic() positions (damping forces are -D v).
+  /// The membrane damping matrix D assembled at the last elastic() positions (damping forces are -D v), plus
+  /// stiffness_time() times the membrane stiffness (DampingMatrix::assemble).
   const DampingMatrix& damping_matrix();
+  /// Makes damping_matrix() hold `seconds` (s) times the membrane stiffness as well: 0 for the Bridson 2003 step,
+  /// dt for backward Euler. damping() is unaffected.
+  void set_stiffness_time(double seconds);
   /// Total elastic energy at x, J (membrane + bending), for tests and diagnostics.
   double energy(const Vec3s& x) const;
 
@@ -41,6 +45,8 @@ class InternalForces {
   Vec3s hinge_force_;               // 4 per hinge, indexed by incidence slot
   DampingMatrix damping_matrix_;    // assembled on first use after elastic()
   bool is_assembled_ = false;
+  double stiffness_time_ = 0.0;  // s, in the matrix as assembled now
+  bool is_plain_ = true;         // the matrix as assembled now is D alone
 };
 
 }  // namespace weft::model

@@ -21,6 +21,11 @@ struct StabilityLimits {
 /// Measures the limits of a system (two power iterations and a pass over the hinges).
 StabilityLimits stability_limits(const ClothSystem& system);
 
+/// Largest stable dt (s) of the backward Euler step, by stable_timestep's mode estimate: the membrane's material
+/// stiffness is implicit with damping time tau + dt, so only bending and the tension's geometric stiffness are
+/// explicit (no bound when the material part outweighs them), and bending damping.
+double backward_euler_timestep(const StabilityLimits& l, double cfl, double strain);
+
 /// Largest stable dt (s) for those limits, with safety factor `cfl` in (0, 1] and strain limit `strain`.
 /// For a mode of frequency w whose damping is Kelvin-Voigt with time tau, one step of the scheme (explicit
 /// elastic half steps, implicit damping) has amplification <= 1 when w^2 dt (dt / 4 - tau / 2) <= 1: any w

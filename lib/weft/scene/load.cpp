@@ -40,8 +40,16 @@ Solver read_solver(ObjectReader& root) {
   const nlohmann::json* value = root.find("solver");
   if (value == nullptr) return solver;
   ObjectReader r(root.document(), *value, root.pointer_of("solver"),
-                 {"dt_max", "dt_min", "strain_limit", "self_collision", "cfl", "max_step_displacement", "cg_tolerance",
-                  "cg_max_iterations", "strain_iterations"});
+                 {"integrator", "dt_max", "dt_min", "strain_limit", "self_collision", "cfl", "max_step_displacement",
+                  "cg_tolerance", "cg_max_iterations", "strain_iterations"});
+  if (const nlohmann::json* integrator = r.find("integrator")) {
+    const std::string name = detail::read_string(root.document(), *integrator, r.pointer_of("integrator"));
+    if (name == "backward_euler") {
+      solver.integrator = Integrator::kBackwardEuler;
+    } else if (name != "bridson2003") {
+      root.document().fail_expected(r.pointer_of("integrator"), *integrator, "\"bridson2003\" or \"backward_euler\"");
+    }
+  }
   solver.dt_max = r.number_or("dt_max", solver.dt_max, Range::greater(0.0));
   const bool has_dt_min = r.has("dt_min");
   solver.dt_min = r.number_or("dt_min", solver.dt_min, Range::left_open(0.0, solver.dt_max));

@@ -35,7 +35,14 @@ struct Motion {
   bool is_static() const { return keys.empty(); }
 };
 
+/// The time-integration rule of a step.
+enum class Integrator {
+  kBridson2003,    ///< explicit elastic half steps around implicit damping (Bridson, Marino, Fedkiw 2003, Sec. 4)
+  kBackwardEuler,  ///< linearised backward Euler, one Newton step (Baraff and Witkin 1998): membrane implicit
+};
+
 struct Solver {
+  Integrator integrator = Integrator::kBridson2003;
   double dt_max = 1.0 / 240.0;       ///< s, upper bound of the adaptive step
   double dt_min = 1e-7;              ///< s, below this the run fails (exit 1)
   double strain_limit = 0.1;         ///< max relative edge stretch or compression per step (Bridson 2002)

@@ -16,14 +16,19 @@ std::string number(double x, const char* format = "%.6g") {
 
 }  // namespace
 
-std::vector<StudyRun> study_ladder(double dt, double cg_tolerance, int levels) {
+std::vector<StudyRun> study_ladder(double dt, double cg_tolerance, int levels, const std::string& integrator,
+                                   bool has_reference) {
+  const std::string prefix = integrator == "backward_euler" ? "be_" : "";
   std::vector<StudyRun> out;
   for (int j = 0; j < levels; ++j) {
     const double s = std::ldexp(1.0, -j);
-    out.push_back({j == 0 ? "dt" : "dt_" + std::to_string(1 << j), dt * s, cg_tolerance * s, false});
+    out.push_back(
+        {prefix + (j == 0 ? "dt" : "dt_" + std::to_string(1 << j)), integrator, dt * s, cg_tolerance * s, false});
   }
+  if (!has_reference) return out;
   const double s = std::ldexp(1.0, -(levels + 1));
-  out.push_back({"reference_dt_" + std::to_string(1 << (levels + 1)), dt * s, cg_tolerance * s, true});
+  out.push_back(
+      {prefix + "reference_dt_" + std::to_string(1 << (levels + 1)), integrator, dt * s, cg_tolerance * s, true});
   return out;
 }
 
@@ -56,14 +61,16 @@ void mark_pareto(std::vector<StudyResult>& results) {
 
 std::string study_csv(const std::vector<StudyResult>& results) {
   std::ostringstream s;
-  s << "name,dt_max_s,cg_tolerance,is_reference,exit_code,wall_seconds,substeps,max_deviation_m,rms_deviation_m,"
+  s << "name,integrator,dt_max_s,cg_tolerance,is_reference,exit_code,wall_seconds,substeps,max_deviation_m,rms_"
+       "deviation_m,"
        "max_relative,rms_relative,max_penetrating_vertices,max_self_intersections,is_pareto\n";
   for (const StudyResult& r : results)
-    s << r.run.name << "," << number(r.run.dt_max, "%.9g") << "," << number(r.run.cg_tolerance, "%.9g") << ","
-      << r.run.is_reference << "," << r.exit_code << "," << number(r.wall_seconds, "%.4f") << "," << r.substeps << ","
-      << number(r.max_deviation, "%.6e") << "," << number(r.rms_deviation, "%.6e") << ","
-      << number(r.max_relative, "%.6e") << "," << number(r.rms_relative, "%.6e") << "," << r.max_penetrating << ","
-      << r.max_self_intersections << "," << r.is_pareto << "\n";
+    s << r.run.name << "," << r.run.integrator << "," << number(r.run.dt_max, "%.9g") << ","
+      << number(r.run.cg_tolerance, "%.9g") << "," << r.run.is_reference << "," << r.exit_code << ","
+      << number(r.wall_seconds, "%.4f") << "," << r.substeps << "," << number(r.max_deviation, "%.6e") << ","
+      << number(r.rms_deviation, "%.6e") << "," << number(r.max_relative, "%.6e") << ","
+      << number(r.rms_relative, "%.6e") << "," << r.max_penetrating << "," << r.max_self_intersections << ","
+      << r.is_pareto << "\n";
   return s.str();
 }
 

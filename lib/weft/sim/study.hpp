@@ -10,16 +10,19 @@ namespace weft::sim {
 
 /// One run of the ladder.
 struct StudyRun {
-  std::string name;     ///< e.g. "dt/4"; file and folder name
-  double dt_max = 0.0;  ///< s
+  std::string name;                        ///< e.g. "dt_4" or "be_dt_4"; file and folder name
+  std::string integrator = "bridson2003";  ///< solver.integrator
+  double dt_max = 0.0;                     ///< s
   double cg_tolerance = 0.0;
   bool is_reference = false;
 };
 
-/// Rungs j = 0..levels-1 with dt_max = dt / 2^j and cg_tolerance = tolerance / 2^j, then the reference two halvings
-/// past the last rung. `dt` (s) is the step the scene takes now (min of dt_max and the stability limit), so that
-/// every rung changes the step.
-std::vector<StudyRun> study_ladder(double dt, double cg_tolerance, int levels);
+/// Rungs j = 0..levels-1 with dt_max = dt / 2^j and cg_tolerance = tolerance / 2^j for `integrator` (names
+/// prefixed "be_" for backward Euler); with `has_reference`, then the reference two halvings past the last rung.
+/// `dt` (s) is the step the scene takes now with that integrator (min of dt_max and its stability limit), so
+/// that every rung changes the step.
+std::vector<StudyRun> study_ladder(double dt, double cg_tolerance, int levels,
+                                   const std::string& integrator = "bridson2003", bool has_reference = true);
 
 /// What one run gave.
 struct StudyResult {

@@ -68,8 +68,10 @@ World::World(const scene::Scene& scene)
     for (int v : p.vertices) state_.v[v] = p.motion.velocity(state_.x[v], 0.0);
 
   // Stability of the explicit elastic part with implicit Kelvin-Voigt damping (model/stability.hpp).
-  stable_dt_ = std::min(solver_.dt_max,
-                        model::stable_timestep(model::stability_limits(system_), solver_.cfl, solver_.strain_limit));
+  const model::StabilityLimits limits = model::stability_limits(system_);
+  stable_dt_ = std::min(solver_.dt_max, solver_.integrator == scene::Integrator::kBackwardEuler
+                                            ? model::backward_euler_timestep(limits, solver_.cfl, solver_.strain_limit)
+                                            : model::stable_timestep(limits, solver_.cfl, solver_.strain_limit));
   max_step_displacement_ =
       solver_.max_step_displacement > 0.0 ? solver_.max_step_displacement : 0.5 * system_.shortest_edge;
   for (size_t k = 0; k < contact_.size(); ++k)
@@ -189,8 +191,10 @@ StepReport World::step(double t1, bool is_strict) {
   pin_velocities(t0, t1, pin_half, pin_end);
 
   // Predict: elastic forces and bending damping at x_n explicitly, membrane damping implicitly
-  // (Bridson et al. 2003, Sec. 4, step 1).
-  const integrate::SolveReport first = half_step(dt, state_.v, pin_half, v_half);
+  // (Bridson et al. 2003, Sec. 4, step 1); or the whole step by backward Euler.
+  const bool is_backward_euler = solver_.integrator == scene::Integrator::kBackwardEuler;
+  const integrate::SolveReport first =
+      is_backward_euler ? implicit_step(dt, state_.v, pin_half, v_half) : half_step(dt, state_.v, pin_half, v_half);
   // Attach: sticky zones pull toward their targets, implicitly per point (response/sticky_zones.hpp).
   if (!sticky_.empty()) sticky_.pull(obstacles_, state_.x, t0, t1, v_half);
   // Respond: obstacle contact with interface forecasting, alternated with strain limiting (step 2).
@@ -199,9 +203,18 @@ StepReport World::step(double t1, bool is_strict) {
   const std::string self_contact_failure = self_contact_ ? respond_to_self(t1, dt, v_half) : std::string();
   // Advance positions; the contact's position correction is not kept as velocity (step 3).
   advance(t1, dt, v_half);
-  // Correct: elastic forces at x_{n+1}, membrane damping implicit again (step 4).
+  // Correct: elastic forces at x_{n+1}, membrane damping implicit again (step 4); backward Euler keeps its
+  // velocity.
   forces_.elastic(state_.x, f_elastic_);
-  const integrate::SolveReport second = half_step(dt, v_half, pin_end, state_.v);
+  integrate::SolveReport second;
+  second.is_converged = true;  // backward Euler has no second solve
+  if (is_backward_euler) {
+    state_.v = v_half;
+    for (const PinTrack& p : pins_)
+      for (int v : p.vertices) state_.v[v] = pin_end[v];
+  } else {
+    second = half_step(dt, v_half, pin_end, state_.v);
+  }
 
   StepReport report = judge(first, second, unresolved, is_strict, self_contact_failure);
   if (!report.is_accepted) {
@@ -213,6 +226,18 @@ StepReport World::step(double t1, bool is_strict) {
   // Sticky points pulled too far let go, once the step stands.
   if (!sticky_.empty()) sticky_.let_go(obstacles_, state_.x, t0, t1);
   return report;
+}
+
+integrate::SolveReport World::implicit_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out) {
+  // Linearised backward Euler (Baraff and Witkin 1998), one Newton step: M (v1 - v0) = dt (f(x0) - dt K v1 - D v1)
+  // with K the membrane's Gauss-Newton stiffness (D = tau K), i.e. (M + dt (tau + dt) K) v1 = M v0 + dt f(x0):
+  // the damped solve with the time constant tau + dt over the whole step. Bending stays explicit.
+  forces_.set_stiffness_time(dt);
+  const Vec3s f_explicit = explicit_forces(v_in);
+  const integrate::SolveReport r =
+      integrate::damped_half_step(system_, forces_, dt, v_in, f_explicit, gravity_, pinned, solver_.cg_tolerance,
+                                  solver_.cg_max_iterations, solve_work_, warm_start_, v_out);
+  return r;
 }
 
 integrate::SolveReport World::half_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out) {

@@ -90,6 +90,7 @@ class World {
   Vec3s explicit_forces(const Vec3s& v);  // elastic at state_.x plus bending damping at v
   // The stages of step(), in order.
   integrate::SolveReport half_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out);
+  integrate::SolveReport implicit_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out);
   int respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict);  // returns the vertices left inside
   void advance(double t1, double dt, Vec3s& v);
   /// Cloth-cloth contact on the mid-step velocities; the failure's reason, empty when resolved.
