@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
+#include "parse_frame_range.hpp"
 #include "weft/cache/checkpoint.hpp"
 #include "weft/scene/load.hpp"
 #include "weft/scene/resolved_json.hpp"
@@ -25,22 +26,11 @@ namespace {
 
 // "A:B" -> [A, B] within the scene's range, or InputError.
 std::pair<int, int> parse_frames(const std::string& text, const scene::Frames& frames) {
-  const auto colon = text.find(':');
-  int a = 0, b = 0;
-  size_t used_a = 0, used_b = 0;
-  try {
-    if (colon == std::string::npos) throw std::invalid_argument("no colon");
-    a = std::stoi(text.substr(0, colon), &used_a);
-    b = std::stoi(text.substr(colon + 1), &used_b);
-  } catch (const std::exception&) {
-    used_a = 0;
-  }
-  if (used_a == 0 || used_a != colon || used_b != text.size() - colon - 1)
-    throw InputError("--frames: expected A:B with whole numbers, got '" + text + "'");
-  if (a < frames.start || b > frames.end || a > b)
+  const cache::FrameRange r = parse_frame_range(text);
+  if (r.first < frames.start || r.last > frames.end)
     throw InputError("--frames: expected a range within the scene's frames " + std::to_string(frames.start) + ":" +
                      std::to_string(frames.end) + ", got '" + text + "'");
-  return {a, b};
+  return {r.first, r.last};
 }
 
 // Set by SIGTERM and SIGINT; the run stops after the step it is in, with its outputs complete to the last frame.
