@@ -1,7 +1,10 @@
 #pragma once
 // The subcommands of the weft CLI. Each returns the process exit code (README.md, "Exit codes").
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "weft/cache/frame_range.hpp"
 
 namespace weft::app {
 
@@ -42,9 +45,10 @@ struct ExportArgs {
 
 struct StudyArgs {
   std::string scene;
-  std::string output_dir;  ///< empty: study/<scene stem>
-  int jobs = 1;            ///< runs at a time
-  int levels = 3;          ///< rungs of the ladder before the reference
+  std::string output_dir;                   ///< empty: study/<scene stem>
+  int jobs = 1;                             ///< runs at a time
+  int levels = 3;                           ///< rungs of the ladder before the reference
+  std::optional<cache::FrameRange> frames;  ///< frames the errors are measured over; empty: all
 };
 
 int run_command(const RunArgs& args);

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "parse_frame_range.hpp"
 #include "weft/core/error.hpp"
 
 int main(int argc, char** argv) {
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
   study_cmd->add_option("-o,--output", study.output_dir, "study folder (default study/<scene stem>)");
   study_cmd->add_option("--jobs", study.jobs, "runs at a time (default 1)")->check(CLI::PositiveNumber);
   study_cmd->add_option("--levels", study.levels, "rungs before the reference (default 3)")->check(CLI::Range(1, 8));
+  std::string study_frames;
+  study_cmd->add_option("--frames", study_frames, "frames A:B to measure the errors over (default all)");
 
   std::string check_scene;
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print its plan");
@@ -75,7 +78,17 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
   if (*run_cmd) return weft::app::run_command(run);
   if (*check_cmd) return weft::app::check_command(check_scene);
-  if (*study_cmd) return weft::app::study_command(study);
+  if (*study_cmd) {
+    if (!study_frames.empty()) {
+      try {
+        study.frames = weft::app::parse_frame_range(study_frames);
+      } catch (const weft::InputError& e) {
+        std::cerr << "weft: error: " << e.what() << "\n";
+        return int(ExitCode::kBadInput);
+      }
+    }
+    return weft::app::study_command(study);
+  }
   if (*ccd_cmd) return weft::app::ccd_command(ccd);
   if (*diff_cmd) return weft::app::diff_command(diff);
   if (*export_cmd) return weft::app::export_command(export_args);

@@ -40,6 +40,12 @@ std::string variant_text(const scene::Scene& scene, const sim::StudyRun& run) {
   if (j["solver"].contains("dt_min") && j["solver"]["dt_min"].get<double>() > run.dt_max)
     j["solver"]["dt_min"] = run.dt_max;
   j["output"] = {{"hdf5", true}, {"obj", false}};
+  if (run.nudge != 0.0)
+    for (auto& c : j["cloths"]) {
+      if (!c.contains("transform")) c["transform"] = nlohmann::ordered_json::object();
+      if (!c["transform"].contains("translate")) c["transform"]["translate"] = {0.0, 0.0, 0.0};
+      c["transform"]["translate"][0] = c["transform"]["translate"][0].get<double>() + run.nudge;
+    }
   const fs::path base = fs::absolute(fs::path(scene.path).parent_path());
   const auto absolute = [&](nlohmann::ordered_json& mesh) {
     for (const char* key : {"file", "pattern"})
@@ -101,9 +107,13 @@ int study_command(const StudyArgs& args) {
     };
     std::vector<sim::StudyRun> ladder = sim::study_ladder(
         step_of(scene::Integrator::kBackwardEuler), scene.solver.cg_tolerance, args.levels, "backward_euler", false);
-    for (const sim::StudyRun& r :
-         sim::study_ladder(step_of(scene::Integrator::kBridson2003), scene.solver.cg_tolerance, args.levels))
-      ladder.push_back(r);
+    const std::vector<sim::StudyRun> bridson =
+        sim::study_ladder(step_of(scene::Integrator::kBridson2003), scene.solver.cg_tolerance, args.levels);
+    sim::StudyRun nudged = bridson.front();
+    nudged.name += "_nudged_1nm";
+    nudged.nudge = sim::kStudyNudge;
+    ladder.push_back(nudged);
+    ladder.insert(ladder.end(), bridson.begin(), bridson.end());
     const std::string dir = args.output_dir.empty() ? "study/" + fs::path(args.scene).stem().string() : args.output_dir;
     cache::ensure_directory(dir);
     cache::ensure_directory(dir + "/runs");
@@ -155,22 +165,44 @@ int study_command(const StudyArgs& args) {
         r.max_deviation = r.max_relative = r.rms_deviation = r.rms_relative = INFINITY;
         continue;
       }
-      sim::add_errors(cache::diff_caches(reference_cache, dir + "/runs/" + r.run.name + "/cache.h5", {}), r);
+      cache::DiffOptions window;
+      window.frames = args.frames;
+      sim::add_errors(cache::diff_caches(reference_cache, dir + "/runs/" + r.run.name + "/cache.h5", window), r);
+    }
+    // The chaos floor: how far a 1 nm nudge of the start carries the coarsest run.
+    double floor = 0.0;
+    for (const sim::StudyResult& r : results) {
+      if (r.run.nudge == 0.0 || r.exit_code != 0) continue;
+      cache::DiffOptions window;
+      window.frames = args.frames;
+      const auto twin = std::find_if(results.begin(), results.end(), [&](const sim::StudyResult& t) {
+        return r.run.name == t.run.name + "_nudged_1nm";
+      });
+      sim::StudyResult f;
+      sim::add_errors(cache::diff_caches(dir + "/runs/" + twin->run.name + "/cache.h5",
+                                         dir + "/runs/" + r.run.name + "/cache.h5", window),
+                      f);
+      floor = f.max_relative;
     }
     sim::mark_pareto(results);
     cache::detail::write_file_atomically(dir + "/study.csv", sim::study_csv(results));
     cache::detail::write_file_atomically(
-        dir + "/study.svg", sim::study_svg(results, "weft study: " + fs::path(args.scene).filename().string()));
+        dir + "/study.svg", sim::study_svg(results, "weft study: " + fs::path(args.scene).filename().string(), floor));
     std::printf("\n%-20s %10s %9s %8s %10s %12s %12s %10s %6s %6s %6s\n", "run", "dt_max_s", "cg_tol", "wall_s",
                 "substeps", "max_dev_m", "rms_dev_m", "max_rel_%", "pen", "self", "front");
     for (const sim::StudyResult& r : results)
       std::printf("%-20s %10.4g %9.2g %8.2f %10lld %12.3e %12.3e %10.4f %6d %6d %6s\n", r.run.name.c_str(),
                   r.run.dt_max, r.run.cg_tolerance, r.wall_seconds, r.substeps, r.max_deviation, r.rms_deviation,
                   100.0 * r.max_relative, r.max_penetrating, r.max_self_intersections,
-                  r.run.is_reference ? "ref"
-                  : r.is_pareto      ? "yes"
-                                     : "");
-    std::printf("\nwrote %s/study.csv and %s/study.svg\n", dir.c_str(), dir.c_str());
+                  r.run.is_reference   ? "ref"
+                  : r.run.nudge != 0.0 ? "nudge"
+                  : r.is_pareto        ? "yes"
+                                       : "");
+    std::printf(
+        "\nchaos floor: a %g m nudge of the start moves the coarsest run by %.2g%% of the diagonal (max)%s\n",
+        sim::kStudyNudge, 100.0 * floor,
+        floor > 0.005 ? ": the scene amplifies small changes, so errors near this are not the settings' doing" : "");
+    std::printf("wrote %s/study.csv and %s/study.svg\n", dir.c_str(), dir.c_str());
     return is_complete ? 0 : int(ExitCode::kSimulationFailed);
   });
 }

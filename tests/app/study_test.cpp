@@ -33,7 +33,8 @@ TEST(StudyCli, ErrorFallsWithRunTimeAndTheOutputsAreWritten) {
     std::stringstream s(line);
     for (std::string c; std::getline(s, c, ',');) cell.push_back(c);
     ASSERT_EQ(cell.size(), 15u) << line;
-    EXPECT_EQ(cell[5], "0") << line;  // exit code
+    EXPECT_EQ(cell[5], "0") << line;                            // exit code
+    if (cell[0].find("nudged") != std::string::npos) continue;  // the chaos-floor twin, not a rung
     if (cell[4] == "0") (cell[1] == "backward_euler" ? be_error : error).push_back(std::stod(cell[8]));
   }
   ASSERT_EQ(error.size(), 3u);
@@ -47,6 +48,8 @@ TEST(StudyCli, ErrorFallsWithRunTimeAndTheOutputsAreWritten) {
   std::stringstream text;
   text << svg.rdbuf();
   EXPECT_NE(text.str().find("</svg>"), std::string::npos);
+  // This drape does not amplify a 1 nm nudge: its chaos floor is far below every rung's error.
+  EXPECT_NE(r.output.find("chaos floor: a 1e-09 m nudge"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -50,10 +50,10 @@ void add_errors(const cache::CacheDiff& d, StudyResult& r) {
 void mark_pareto(std::vector<StudyResult>& results) {
   for (StudyResult& a : results) {
     a.is_pareto = false;
-    if (a.run.is_reference || a.exit_code != 0) continue;
+    if (a.run.is_reference || a.run.nudge != 0.0 || a.exit_code != 0) continue;
     a.is_pareto = std::none_of(results.begin(), results.end(), [&](const StudyResult& b) {
-      return &b != &a && !b.run.is_reference && b.exit_code == 0 && b.wall_seconds <= a.wall_seconds &&
-             b.max_deviation <= a.max_deviation &&
+      return &b != &a && !b.run.is_reference && b.run.nudge == 0.0 && b.exit_code == 0 &&
+             b.wall_seconds <= a.wall_seconds && b.max_deviation <= a.max_deviation &&
              (b.wall_seconds < a.wall_seconds || b.max_deviation < a.max_deviation);
     });
   }
@@ -74,12 +74,13 @@ std::string study_csv(const std::vector<StudyResult>& results) {
   return s.str();
 }
 
-std::string study_svg(const std::vector<StudyResult>& results, const std::string& title) {
+std::string study_svg(const std::vector<StudyResult>& results, const std::string& title, double floor) {
   // Plot area and decade ranges that hold every finished, non-reference run with a positive error.
   const double width = 640, height = 440, left = 80, right = 150, top = 40, bottom = 60;
   std::vector<const StudyResult*> points;
   for (const StudyResult& r : results)
-    if (!r.run.is_reference && r.wall_seconds > 0.0 && r.max_relative > 0.0 && std::isfinite(r.max_relative))
+    if (!r.run.is_reference && r.run.nudge == 0.0 && r.wall_seconds > 0.0 && r.max_relative > 0.0 &&
+        std::isfinite(r.max_relative))
       points.push_back(&r);
   double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
   for (const StudyResult* r : points) {
@@ -88,6 +89,7 @@ std::string study_svg(const std::vector<StudyResult>& results, const std::string
     y_hi = std::max(y_hi, std::log10(100.0 * r->max_relative));
   }
   if (points.empty()) x_lo = y_lo = 0.0, x_hi = y_hi = 1.0;
+  if (floor > 0.0) y_lo = std::min(y_lo, std::log10(100.0 * floor)), y_hi = std::max(y_hi, std::log10(100.0 * floor));
   x_lo = std::floor(x_lo), x_hi = std::max(std::ceil(x_hi), x_lo + 1);
   y_lo = std::floor(y_lo), y_hi = std::max(std::ceil(y_hi), y_lo + 1);
   const auto px = [&](double seconds) {
@@ -131,6 +133,12 @@ std::string study_svg(const std::vector<StudyResult>& results, const std::string
     const double x = px(r->wall_seconds), y = py(100.0 * r->max_relative);
     s << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"5\" fill=\"" << (r->is_pareto ? "#c33" : "#36c")
       << "\"/>\n<text x=\"" << x + 8 << "\" y=\"" << y - 6 << "\">" << r->run.name << "</text>\n";
+  }
+  if (floor > 0.0) {
+    const double y = py(100.0 * floor);
+    s << "<line x1=\"" << left << "\" y1=\"" << y << "\" x2=\"" << width - right << "\" y2=\"" << y
+      << "\" stroke=\"#888\" stroke-dasharray=\"6 4\"/>\n<text x=\"" << width - right + 10 << "\" y=\"" << y + 4
+      << "\" fill=\"#666\">chaos floor</text>\n";
   }
   s << "<text x=\"" << width - right + 10 << "\" y=\"" << top + 10
     << "\" fill=\"#c33\">red: Pareto front</text>\n</svg>\n";

@@ -15,7 +15,13 @@ struct StudyRun {
   double dt_max = 0.0;                     ///< s
   double cg_tolerance = 0.0;
   bool is_reference = false;
+  /// m: the cloths start this far off along x. The nudged twin of the coarsest rung measures how much the scene
+  /// itself amplifies a tiny change (its chaos floor): errors below that are not the settings' doing.
+  double nudge = 0.0;
 };
+
+/// The nudge of the sensitivity run, m: far below any setting's effect, far above round-off.
+inline constexpr double kStudyNudge = 1e-9;
 
 /// Rungs j = 0..levels-1 with dt_max = dt / 2^j and cg_tolerance = tolerance / 2^j for `integrator` (names
 /// prefixed "be_" for backward Euler); with `has_reference`, then the reference two halvings past the last rung.
@@ -46,6 +52,7 @@ void mark_pareto(std::vector<StudyResult>& results);
 /// study.csv: a header and one row per run.
 std::string study_csv(const std::vector<StudyResult>& results);
 /// A log-log SVG of max relative deviation against wall time: one labelled point per run, the front joined.
-std::string study_svg(const std::vector<StudyResult>& results, const std::string& title);
+/// `floor` (a fraction of the diagonal, or <= 0 for none) is drawn as a dashed line: the chaos floor.
+std::string study_svg(const std::vector<StudyResult>& results, const std::string& title, double floor = 0.0);
 
 }  // namespace weft::sim
