@@ -367,7 +367,11 @@ TEST(Hdf5Cache, PositionsChunkIsOneFrameAndRootAttributesHaveTheDocumentedTypes)
   EXPECT_EQ(chunk[0], 1u);
   EXPECT_EQ(chunk[1], 4u);
   EXPECT_EQ(chunk[2], 3u);
-  EXPECT_EQ(H5Pget_nfilters(dcpl), 0);  // uncompressed: see the measurement in hdf5_writer.cpp
+  // Uncompressed (see the measurement in hdf5_writer.cpp), with a Fletcher-32 checksum per chunk only.
+  ASSERT_EQ(H5Pget_nfilters(dcpl), 1);
+  unsigned flags = 0;
+  size_t values = 0;
+  EXPECT_EQ(H5Pget_filter2(dcpl, 0, &flags, &values, nullptr, 0, nullptr, nullptr), H5Z_FILTER_FLETCHER32);
 
   const hid_t format = H5Aopen(file, "format", H5P_DEFAULT);
   const hid_t format_type = H5Aget_type(format);

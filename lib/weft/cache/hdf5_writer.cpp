@@ -170,6 +170,7 @@ struct Hdf5Writer::Impl {
     const Hid dcpl = checked(detail::property_list(H5P_DATASET_CREATE), what);
     const hsize_t chunk[1] = {kRowsPerChunk};
     check(H5Pset_chunk(dcpl.get(), 1, chunk), what);
+    check(H5Pset_fletcher32(dcpl.get()), what);  // a damaged chunk fails to read instead of reading as data
     return checked(
         Hid(H5Dcreate2(parent, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose), what);
   }
@@ -203,6 +204,8 @@ struct Hdf5Writer::Impl {
     const Hid dcpl = checked(detail::property_list(H5P_DATASET_CREATE), what);
     const hsize_t chunk[3] = {1, v, 3};
     check(H5Pset_chunk(dcpl.get(), 3, chunk), what);
+    // A checksum per chunk (Fletcher-32, in HDF5 since 1.4): a damaged frame reads as an error, not as positions.
+    check(H5Pset_fletcher32(dcpl.get()), what);
     if (kPositionsDeflateLevel > 0) {
       check(H5Pset_shuffle(dcpl.get()), what);
       check(H5Pset_deflate(dcpl.get(), kPositionsDeflateLevel), what);
