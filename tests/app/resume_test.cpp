@@ -202,3 +202,23 @@ TEST(Resume, RefusesAChangedSceneAndADamagedCheckpoint) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CacheChecksums, ADamagedFrameIsAReadErrorNotData) {
+  const fs::path dir = temp_dir();
+  const fs::path full = reference(dir);
+  // Damage frame 6's chunk: find the bytes of one of its positions in the file and flip them.
+  const weft::Vec3 x = weft::cache::Hdf5Reader(full.string()).positions(0, 5)[100];
+  std::ifstream in(full, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = bytes.find(std::string(reinterpret_cast<const char*>(x.data()), 3 * sizeof(double)));
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 3] ^= 0x10;  // a small change of x: plausible data, caught only by the checksum
+  write(dir / "bad.h5", bytes);
+  const auto r = run_weft("diff " + full.string() + " " + (dir / "bad.h5").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("Fletcher32 checksum"), std::string::npos) << r.output;
+}
+
+}  // namespace
