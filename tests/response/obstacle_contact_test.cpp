@@ -141,5 +141,65 @@ TEST(ObstacleContact, PinnedAndFarVerticesAreLeftAlone) {
   EXPECT_EQ(v[0], Vec3(0.3, -0.1, 0));
 }
 
+// One free vertex (as OnePoint) over a plate 1 mm thick, centred at y = 0, much thinner than one step's travel.
+struct OverAPlate {
+  OnePoint p;
+  ContactMemory memory;
+  static constexpr double kHalf = 5e-4;  // m, half the plate's thickness
+  OverAPlate() {
+    scene::Shape plate;
+    plate.kind = scene::Shape::Kind::kBox;
+    plate.size = Vec3(1.0, 2.0 * kHalf, 1.0);
+    p.obstacles[0] = std::make_unique<obstacle::AnalyticObstacle>("plate", plate, obstacle::RigidMotion());
+    memory.reset(1, 1);
+  }
+  // The vertex at height y0 moving at velocity v for dt = 2 ms; returns the velocity after contact.
+  Vec3 respond(double y0, const Vec3& v0) {
+    const Vec3s x = {Vec3(0, y0, 0)};
+    Vec3s v = {v0};
+    respond_to_obstacles(p.system, p.obstacles, {ContactSettings{}}, x, 2e-3, 2e-3, {}, memory, v);
+    return v[0];
+  }
+};
+
+TEST(ObstacleContact, StopsAVertexWhosePathGoesThroughAThinPlate) {
+  // From 5 mm above the plate's top face at 3 m/s down: the step's 6 mm of travel ends on the far side, 1 mm below
+  // the plate (phi 0.5 mm there, within the band of the bottom face), or 3.5 mm below it (phi 3 mm, no contact at
+  // the end point at all), or inside it past the middle (nearest face: the bottom). In each case the approach ends
+  // at the top face (inelastic): no normal velocity is left, and the end point is above the plate by the thickness.
+  for (const double travel : {6.5e-3, 9e-3, 5.7e-3}) {
+    OverAPlate plate;
+    const double y0 = OverAPlate::kHalf + 5e-3;
+    const Vec3 v = plate.respond(y0, Vec3(0.2, -travel / 2e-3, 0));
+    EXPECT_NEAR(v.y(), 0.0, 1e-12) << "travel " << travel;  // stopped, not pushed: 5 mm above its target
+    EXPECT_GE(y0 + 2e-3 * v.y(), OverAPlate::kHalf + 3e-4) << "travel " << travel;
+    EXPECT_LT(v.x(), 0.2) << "travel " << travel;  // friction of the stopped approach
+    EXPECT_EQ(plate.memory.normal[0], Vec3::UnitY()) << "travel " << travel;
+    EXPECT_EQ(unresolved_contacts(plate.memory), 0) << "travel " << travel;
+  }
+}
+
+TEST(ObstacleContact, PathsThatDoNotReachAThinPlateAreLeftAlone) {
+  // Sliding 0.1 mm above the band (top face + 0.7 mm) fast along the plate, and falling to just above the band:
+  // the path never comes within the band, so nothing changes (the sphere tracing runs and finds no entry).
+  OverAPlate plate;
+  EXPECT_EQ(plate.respond(OverAPlate::kHalf + 7e-4, Vec3(3.0, 0, 0)), Vec3(3.0, 0, 0));
+  EXPECT_EQ(plate.respond(OverAPlate::kHalf + 5e-3, Vec3(0, -2.0, 1.0)), Vec3(0, -2.0, 1.0));  // ends 1 mm above
+  // Leaving the band upward from rest on the plate: the end point decides, and it is out of the band.
+  EXPECT_EQ(plate.respond(OverAPlate::kHalf + 4e-4, Vec3(0, 1.0, 0)), Vec3(0, 1.0, 0));
+  EXPECT_EQ(plate.memory.push[0], Vec3::Zero());
+}
+
+TEST(ObstacleContact, PathsPastAThinPlatesRimAreLeftAlone) {
+  // Falling 0.3 mm beside the plate's rim (x half-size 0.5 m): the path passes within the band of the rim but never
+  // through the plate, so the end point, 2 mm below the rim's lower corner and out of the band, decides: no contact.
+  OverAPlate plate;
+  const Vec3s x = {Vec3(0.5 + 3e-4, OverAPlate::kHalf + 5e-3, 0)};
+  Vec3s v = {Vec3(0, -4.0, 0)};  // 8 mm in the 2 ms step: ends 2.5 mm below the plate's middle
+  respond_to_obstacles(plate.p.system, plate.p.obstacles, {ContactSettings{}}, x, 2e-3, 2e-3, {}, plate.memory, v);
+  EXPECT_EQ(v[0], Vec3(0, -4.0, 0));
+  EXPECT_EQ(plate.memory.normal[0], Vec3::Zero());
+}
+
 }  // namespace
 }  // namespace weft::response

@@ -28,6 +28,48 @@ namespace {
 // such as where the head meets the shoulders), so the vertex is re-sampled until it stays put.
 constexpr int kVertexPasses = 4;
 
+// Sphere-tracing steps along a vertex's path, to the band and from there to the surface, before the path is taken
+// as grazing (never reaching it).
+constexpr int kTraceSteps = 32;
+// Within this fraction of the band of the surface (or of the band's edge) a traced point has reached it.
+constexpr double kReached = 0.01;
+
+// What contact sees of obstacle `o` for a vertex moving from x by d (m) in the step: the sample at the predicted point
+// x + d at t1, unless the straight path there comes into the band (phi < band) from outside it and goes through
+// something thinner than the step (a 1 mm plate; the displacement bound is half an edge, centimetres): the path
+// crosses the surface and ends outside again, or ends inside but nearer a face that looks the other way. Then the
+// sample is the one where the path enters the band, with phi carried on to the end of the path along that point's
+// normal (as if the surface were its tangent plane there), so the vertex is stopped on the side it came from instead
+// of being left, or pushed out, beyond. Paths that stay on one side of the surface get the end sample, as before.
+obstacle::Sample sample_path(const obstacle::Obstacle& o, const Vec3& x, const Vec3& d, double t1, double band) {
+  const obstacle::Sample end = o.sample(x + d, t1);
+  const double length = d.norm();
+  // phi is 1-Lipschitz: every point of the path is within `length` of the end, so none is in the band. An end on
+  // the surface (within kReached) is an ordinary contact.
+  if (end.phi >= band + length || (end.phi >= 0.0 && end.phi <= kReached * band)) return end;
+  obstacle::Sample at = o.sample(x, t1);
+  if (at.phi < band) return end;  // starts in the band: a resting or sliding contact, taken at the end point
+  // Sphere tracing: phi is a lower bound of the distance to the surface (exact for analytic shapes; a narrow-band
+  // field is clamped to its band width farther out), so a step of phi - band never crosses into the band, nor a step
+  // of phi through the surface.
+  double s = 0.0;  // m along the path
+  auto trace = [&](double level) {
+    for (int i = 0; i < kTraceSteps; ++i) {
+      if (at.phi - level <= kReached * band) return true;
+      s += at.phi - level;
+      if (s >= length) return false;
+      at = o.sample(x + (s / length) * d, t1);
+    }
+    return false;  // grazing for the whole path
+  };
+  if (!trace(band)) return end;
+  const obstacle::Sample entry = at;
+  const double phi_end = entry.phi + (1.0 - s / length) * d.dot(entry.normal);
+  const bool is_through =
+      end.phi < 0.0 ? end.normal.dot(entry.normal) < 0.0 : phi_end < 0.0 && trace(0.0);  // out again beyond it
+  return is_through ? obstacle::Sample{phi_end, entry.normal, entry.velocity} : end;
+}
+
 // The point is inside some obstacle at time t1.
 bool is_inside_any(const obstacle::Obstacles& obstacles, const Vec3& point, double t1) {
   for (const auto& o : obstacles)
@@ -46,7 +88,7 @@ struct VertexContact {
   bool respond(int i, size_t k, const Vec3& x, Vec3& v) const {
     const double offset = s.thickness[i];
     const double tau = settings[k].tau > 0.0 ? settings[k].tau : 2.0 * offset;
-    const obstacle::Sample hit = obstacles[k]->sample(x + dt * v, t1);
+    const obstacle::Sample hit = sample_path(*obstacles[k], x, dt * v, t1, settings[k].is_forecasting ? tau : offset);
     double& target = memory.target[i * obstacles.size() + k];
     if (std::isnan(target)) {
       if (!settings[k].is_forecasting) {
