@@ -27,10 +27,12 @@ AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<boo
   AdvanceReport report;
   report.dt_smallest = std::numeric_limits<double>::infinity();
   const double dt_min = world_.solver().dt_min;
-  // Strain or contact failures that halving dt does not cure (a pinch): after kRetries halvings in a row the step
-  // goes back to the dt before them and is taken non-strictly, and so are the rest of the frame's steps.
-  int held_rejections = 0;
-  double dt_before_held = 0.0;
+  // Strain or contact failures that halving dt does not cure (a pinch): once such a failure comes back at kRetries
+  // halvings below the dt it first stopped in this frame, the step goes back to that dt and is taken non-strictly,
+  // and so are the rest of the frame's steps. The halvings need not be in a row: a step accepted at the halved dt
+  // grows dt back into the failure, and counting only rejections in a row let that cycle halve dt to dt_min (cloth
+  // pulled apart by pins).
+  double dt_before_held = 0.0;  // s, the dt of the frame's first strain or contact failure; 0: none yet
   bool is_strict = true;
   while (world_.state().t < t_end) {
     if (stop && stop->load()) {
@@ -54,10 +56,10 @@ AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<boo
     if (!step.is_accepted) {
       ++report.rejections;
       const bool is_held = step.failed_stage == "strain limit" || step.failed_stage == "obstacle contact";
-      if (is_held && held_rejections == 0) dt_before_held = t1 - t;
-      held_rejections = is_held ? held_rejections + 1 : 0;
+      if (is_held && !(dt_before_held > 0.0)) dt_before_held = t1 - t;
       dt_ = 0.5 * (t1 - t);
-      if (held_rejections == kRetries) {
+      // The kRetries-th failure: at dt_before_held / 2^(kRetries - 1), or below (1e-9 absorbs the round-off of t1 - t).
+      if (is_held && t1 - t <= dt_before_held * (1.0 + 1e-9) / double(1 << (kRetries - 1))) {
         is_strict = false;
         dt_ = dt_before_held;
         continue;
@@ -73,7 +75,6 @@ AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<boo
     ++report.substeps;
     report.strain_exceeded_steps += step.is_strain_exceeded;
     report.unresolved_steps += step.unresolved_contacts > 0;
-    held_rejections = 0;
     report.dt_smallest = std::min(report.dt_smallest, t1 - t);
     dt_ = std::min(2.0 * dt_, world_.solver().dt_max);  // grow back after success
   }

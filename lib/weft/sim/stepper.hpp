@@ -28,10 +28,10 @@ class Stepper {
   double dt() const { return dt_; }
   /// Sets the dt the next step tries (a resumed run continues with the checkpoint's), s.
   void set_dt(double dt) { dt_ = dt; }
-  /// Halvings a step gets for strain or contact alone before the frame goes on non-strictly (World::step): when
-  /// contact holds an edge stretched or pinches a vertex between two parts of a body, no dt helps, and the shot
-  /// must not fail for it. These steps go into run.json, and the frame's quality check still sees the strain and
-  /// the penetration.
+  /// Halvings below the dt at which strain or contact first failed in the frame (accepted steps in between or not)
+  /// before the frame goes on non-strictly (World::step): when contact holds an edge stretched or pinches a vertex
+  /// between two parts of a body, no dt helps, and the shot must not fail for it. These steps go into run.json, and the
+  /// frame's quality check still sees the strain and the penetration.
   static constexpr int kRetries = 3;
 
  private:
