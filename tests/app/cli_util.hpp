@@ -19,9 +19,10 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-inline Result run_weft(const std::string& args) {
+// Runs a shell command line, stdout and stderr together.
+inline Result run_shell(const std::string& command_line) {
   Result r;
-  const std::string command = std::string(WEFT_BINARY) + " " + args + " 2>&1";
+  const std::string command = command_line + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
   char buf[4096];
@@ -30,6 +31,14 @@ inline Result run_weft(const std::string& args) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline Result run_weft(const std::string& args) { return run_shell(std::string(WEFT_BINARY) + " " + args); }
+
+/// run_weft under coreutils `timeout`: SIGTERM after `seconds` (weft stops after its step), SIGKILL 10 s later. Exit
+/// 124 or 137: the time ran out; 128 + N: weft died of signal N.
+inline Result run_weft_within(int seconds, const std::string& args) {
+  return run_shell("timeout --kill-after=10 " + std::to_string(seconds) + " " + WEFT_BINARY + " " + args);
 }
 
 // A fresh folder for the running test (suite and name: two suites may hold a test of the same name).
