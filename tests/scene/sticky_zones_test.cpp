@@ -74,6 +74,13 @@ TEST(StickyZoneScene, ErrorsNameTheZoneAndTheKey) {
       input_error(scene_with(
           R"([{"name": "z", "cloth": "sheet", "target": {"world": false}, "stiffness": 5, "vertices": {"indices": [0]}}])")),
       "z.json:5:72: /sticky_zones/0/target/world: expected true (or an \"obstacle\" to hold to), got false");
+  EXPECT_EQ(
+      input_error(scene_with("[" + zone + R"("vertices": {"indices": [0]}, "frames": [2, 6], "fade_frames": 3}])")),
+      "z.json:5:158: /sticky_zones/0/fade_frames: expected at most 2 (half the window of 4 frames), got 3");
+  EXPECT_EQ(
+      input_error(scene_with(
+          R"([{"name": "z", "cloth": "sheet", "target": {"obstacle": "bal"}, "stiffness": 5, "vertices": {"indices": [0]}}])")),
+      "z.json:5:75: /sticky_zones/0/target/obstacle: no obstacle is named 'bal' (did you mean 'ball'?)");
   // Every vertex it selects is pinned: the zone would hold nothing.
   EXPECT_EQ(input_error(scene_with("[" + zone + R"("vertices": {"indices": [0]}}])", R"([{"vertices": [0]}])")),
             "z.json:5:107: /sticky_zones/0/vertices: sticky zone 'z' selects only pinned vertices");

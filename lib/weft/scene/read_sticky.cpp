@@ -78,7 +78,8 @@ StickyZone read_zone(const Document& doc, const nlohmann::json& value, const std
   zone.fade_frames = r.integer_or("fade_frames", 0, Range::at_least(0));
   if (2 * zone.fade_frames > zone.last_frame - zone.first_frame)
     doc.fail_expected(r.pointer_of("fade_frames"), *r.find("fade_frames"),
-                      "at most half the window's " + std::to_string(zone.last_frame - zone.first_frame) + " frames");
+                      "at most " + std::to_string((zone.last_frame - zone.first_frame) / 2) + " (half the window of " +
+                          std::to_string(zone.last_frame - zone.first_frame) + " frames)");
   zone.stiffness = r.number("stiffness", Range::greater(0.0));
   zone.damping = r.number_or("damping", 0.0, Range::at_least(0.0));
   zone.break_distance = r.number_or("break_distance", 0.0, Range::at_least(0.0));
