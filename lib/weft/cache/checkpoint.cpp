@@ -11,7 +11,7 @@ namespace weft::cache {
 namespace {
 
 constexpr char kMagic[8] = {'W', 'E', 'F', 'T', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: a zone's broken flags, then its bindings
 
 class Out {
  public:
@@ -102,16 +102,15 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   payload.put_vectors(c.v);
   payload.put_vectors(c.warm_start);
   payload.put<std::uint64_t>(c.zones.size());
-  for (const ZoneCheckpoint& z : c.zones) {
+  for (const Attachments& z : c.zones) {
     payload.put<std::uint8_t>(z.is_bound);
-    // Every point, bound or not (an unbound zone's bindings are written as zeros).
-    const bool has_bindings = !z.triangle.empty();
     payload.put<std::uint64_t>(z.is_broken.size());
-    for (std::size_t i = 0; i < z.is_broken.size(); ++i) {
-      payload.put<std::int32_t>(has_bindings ? z.triangle[i] : -1);
-      for (int k = 0; k < 3; ++k) payload.put(has_bindings ? z.barycentric[i][k] : 0.0);
-      for (int k = 0; k < 3; ++k) payload.put(has_bindings ? z.local[i][k] : 0.0);
-      payload.put<std::uint8_t>(z.is_broken[i]);
+    for (char broken : z.is_broken) payload.put<std::uint8_t>(broken);
+    payload.put<std::uint64_t>(z.bindings.size());
+    for (const Binding& b : z.bindings) {
+      payload.put<std::int32_t>(b.triangle);
+      for (int k = 0; k < 3; ++k) payload.put(b.barycentric[k]);
+      for (int k = 0; k < 3; ++k) payload.put(b.local[k]);
     }
   }
   Out file;
@@ -156,20 +155,16 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.v = in.get_vectors();
   c.warm_start = in.get_vectors();
   c.zones.resize(in.count(1));
-  for (ZoneCheckpoint& z : c.zones) {
+  for (Attachments& z : c.zones) {
     z.is_bound = in.get<std::uint8_t>() != 0;
-    const std::uint64_t n = in.count(4 + 6 * sizeof(double) + 1);
-    z.triangle.resize(n);
-    z.barycentric.resize(n);
-    z.local.resize(n);
-    z.is_broken.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      z.triangle[i] = in.get<std::int32_t>();
-      for (int k = 0; k < 3; ++k) z.barycentric[i][k] = in.get<double>();
-      for (int k = 0; k < 3; ++k) z.local[i][k] = in.get<double>();
-      z.is_broken[i] = static_cast<char>(in.get<std::uint8_t>());
+    z.is_broken.resize(in.count(1));
+    for (char& broken : z.is_broken) broken = static_cast<char>(in.get<std::uint8_t>());
+    z.bindings.resize(in.count(4 + 6 * sizeof(double)));
+    for (Binding& b : z.bindings) {
+      b.triangle = in.get<std::int32_t>();
+      for (int k = 0; k < 3; ++k) b.barycentric[k] = in.get<double>();
+      for (int k = 0; k < 3; ++k) b.local[k] = in.get<double>();
     }
-    if (!z.is_bound) z.triangle.clear(), z.barycentric.clear(), z.local.clear();
   }
   if (!in.is_done()) in.damaged();
   return c;

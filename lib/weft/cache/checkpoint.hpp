@@ -2,39 +2,33 @@
 // <dir>/checkpoint.bin: the full double-precision state at the end of a frame, from which `weft run --resume`
 // continues so that the finished cache equals an uninterrupted run's bit for bit.
 //
-// Layout (little-endian, as written by x86-64): the 8 bytes "WEFTCKPT", uint32 format version (1), uint64 payload
+// Layout (little-endian, as written by x86-64): the 8 bytes "WEFTCKPT", uint32 format version (2), uint64 payload
 // size P, P payload bytes, uint64 FNV-1a hash of the payload. Payload, in order: int32 frame; float64 time (s);
 // float64 next dt (s); strings (uint64 length + bytes) scene_hash and weft_version; vectors (uint64 count, then
 // count x 3 float64) x (m), v (m/s), warm_start (m/s); uint64 zone count, then per sticky zone: uint8 is_bound,
-// uint64 point count, per point int32 triangle, 3 float64 barycentric, 3 float64 local, uint8 broken.
+// uint64 point count, per point uint8 broken, then uint64 binding count (0 or the point count), per binding int32
+// triangle, 3 float64 barycentric, 3 float64 local.
 // Written to checkpoint.bin.tmp and renamed, so a killed run leaves the previous checkpoint or the new one.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "weft/core/binding.hpp"
 #include "weft/core/types.hpp"
 
 namespace weft::cache {
 
 inline constexpr const char* kCheckpointFileName = "checkpoint.bin";
 
-/// One sticky zone's state: whether it is bound, and per point its binding and whether it let go.
-struct ZoneCheckpoint {
-  bool is_bound = false;
-  std::vector<int> triangle;
-  Vec3s barycentric, local;
-  std::vector<char> is_broken;
-};
-
 struct Checkpoint {
-  int frame = 0;             ///< the frame whose end this is
-  double time = 0.0;         ///< s
-  double dt = 0.0;           ///< s, the step the stepper tries next
-  std::string scene_hash;    ///< of the scene text and its assets, so a changed scene is not resumed
-  std::string weft_version;  ///< the build that wrote it (bitwise resumption needs the same binary)
-  Vec3s x, v;                ///< #V x 3: m, m/s
-  Vec3s warm_start;          ///< the damping solve's first guess for the next step, m/s
-  std::vector<ZoneCheckpoint> zones;
+  int frame = 0;                   ///< the frame whose end this is
+  double time = 0.0;               ///< s
+  double dt = 0.0;                 ///< s, the step the stepper tries next
+  std::string scene_hash;          ///< of the scene text and its assets, so a changed scene is not resumed
+  std::string weft_version;        ///< the build that wrote it (bitwise resumption needs the same binary)
+  Vec3s x, v;                      ///< #V x 3: m, m/s
+  Vec3s warm_start;                ///< the damping solve's first guess for the next step, m/s
+  std::vector<Attachments> zones;  ///< per sticky zone
 };
 
 /// Writes `c` to `path` atomically; IoError naming the path on failure.

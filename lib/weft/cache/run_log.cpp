@@ -17,7 +17,9 @@ nlohmann::ordered_json number_or_null(double value) {
   return value;
 }
 
-nlohmann::ordered_json frame_entry(const FrameRecord& r) {
+}  // namespace
+
+nlohmann::ordered_json frame_json(const FrameRecord& r) {
   nlohmann::ordered_json entry = {
       {"frame", r.frame},
       {"time", number_or_null(r.time)},
@@ -34,8 +36,6 @@ nlohmann::ordered_json frame_entry(const FrameRecord& r) {
   }
   return entry;
 }
-
-}  // namespace
 
 RunLog::RunLog(std::string path) : path_(std::move(path)) {}
 
@@ -60,7 +60,7 @@ RunLog RunLog::resume(std::string path, int last_frame) {
       r.penetrating_vertices = f.at("penetrating_vertices").get<int>();
       r.max_strain = number(f.at("max_strain"));
       for (const auto& [key, value] : f.items())
-        if (!frame_entry(FrameRecord{}).contains(key)) r.extra[key] = value;
+        if (!frame_json(FrameRecord{}).contains(key)) r.extra[key] = value;
       log.frames_.push_back(r);
       log.wall_seconds_sum_ += r.wall_seconds;
       log.substeps_sum_ += r.substeps;
@@ -89,7 +89,7 @@ const std::vector<FrameRecord>& RunLog::frames() const { return frames_; }
 
 nlohmann::ordered_json RunLog::to_json() const {
   nlohmann::ordered_json frames = nlohmann::ordered_json::array();
-  for (const FrameRecord& r : frames_) frames.push_back(frame_entry(r));
+  for (const FrameRecord& r : frames_) frames.push_back(frame_json(r));
   nlohmann::ordered_json totals;
   if (is_finished_) {
     totals = {{"wall_seconds", number_or_null(totals_.wall_seconds)},

@@ -27,6 +27,9 @@ struct FrameRecord {
   nlohmann::ordered_json extra = nlohmann::ordered_json::object();  ///< more fields, merged into the frame entry
 };
 
+/// A frame's entry as run.json writes it: the standard fields, then `extra`'s; non-finite doubles as null.
+nlohmann::ordered_json frame_json(const FrameRecord& r);
+
 /// Totals of a finished run.
 struct RunTotals {
   double wall_seconds = 0.0;  ///< wall-clock time of the whole run, s

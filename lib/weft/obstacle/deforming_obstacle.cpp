@@ -152,11 +152,17 @@ DeformingObstacle::Nearest DeformingObstacle::nearest(const Slot& slot, const Ve
   return n;
 }
 
+double DeformingObstacle::blend_weight(double t) const {
+  WEFT_CHECK(slots_[0]->k >= 0 && slots_[1]->k == slots_[0]->k + 1);
+  return std::clamp(t / settings_.sample_interval - slots_[0]->k, 0.0, 1.0);
+}
+
+Vec3 DeformingObstacle::vertex_at(int v, double a) const { return (1.0 - a) * slots_[0]->x[v] + a * slots_[1]->x[v]; }
+
 Sample DeformingObstacle::sample(const Vec3& x, double t) const {
   const Slot& s0 = *slots_[0];
   const Slot& s1 = *slots_[1];
-  WEFT_CHECK(s0.k >= 0 && s1.k == s0.k + 1);
-  const double a = std::clamp(t / settings_.sample_interval - s0.k, 0.0, 1.0);
+  const double a = blend_weight(t);
   const Nearest n0 = nearest(s0, x), n1 = nearest(s1, x);
   Sample out;
   out.phi = (1.0 - a) * n0.phi + a * n1.phi;
@@ -168,7 +174,7 @@ Sample DeformingObstacle::sample(const Vec3& x, double t) const {
   Vec3 corner[3], velocity[3];
   for (int k = 0; k < 3; ++k) {
     const int v = triangles_[f][k];
-    corner[k] = (1.0 - a) * s0.x[v] + a * s1.x[v];
+    corner[k] = vertex_at(v, a);
     velocity[k] = (s1.x[v] - s0.x[v]) / settings_.sample_interval;
   }
   const weft::TrianglePoint c = weft::closest_point_on_triangle(x, corner[0], corner[1], corner[2]);
@@ -176,22 +182,22 @@ Sample DeformingObstacle::sample(const Vec3& x, double t) const {
   return out;
 }
 
-Vec3s DeformingObstacle::surface_at(double t) const {
-  const Slot& s0 = *slots_[0];
-  const Slot& s1 = *slots_[1];
-  WEFT_CHECK(s0.k >= 0 && s1.k == s0.k + 1);
-  const double a = std::clamp(t / settings_.sample_interval - s0.k, 0.0, 1.0);
-  Vec3s x(s0.x.size());
-  for (size_t v = 0; v < x.size(); ++v) x[v] = (1.0 - a) * s0.x[v] + a * s1.x[v];
-  return x;
-}
-
 std::vector<Binding> DeformingObstacle::bind(const Vec3s& x, double t) const {
-  return bind_to_mesh(triangles_, surface_at(t), x);
+  const double a = blend_weight(t);
+  Vec3s surface(slots_[0]->x.size());
+  for (size_t v = 0; v < surface.size(); ++v) surface[v] = vertex_at(int(v), a);
+  return bind_to_mesh(triangles_, surface, x);
 }
 
 Vec3s DeformingObstacle::bound_points(const std::vector<Binding>& bindings, double t) const {
-  return mesh_bound_points(triangles_, surface_at(t), bindings);
+  // Only the bound triangles' corners are blended: a step asks for a few points of a large mesh.
+  const double a = blend_weight(t);
+  Vec3s out(bindings.size());
+  for (size_t i = 0; i < bindings.size(); ++i) {
+    const Tri& f = triangles_[bindings[i].triangle];
+    out[i] = mesh_bound_point(bindings[i], vertex_at(f[0], a), vertex_at(f[1], a), vertex_at(f[2], a));
+  }
+  return out;
 }
 
 double DeformingObstacle::max_speed(const Box3& reach, double t0, double /*t1*/) const {

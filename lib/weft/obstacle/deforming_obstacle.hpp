@@ -76,7 +76,8 @@ class DeformingObstacle final : public Obstacle {
   long sample_index(double t) const;
   void ensure(int slot, long k, const Box3& reach);
   Nearest nearest(const Slot& slot, const Vec3& x) const;
-  Vec3s surface_at(double t) const;  ///< vertex positions blended between the prepared samples
+  double blend_weight(double t) const;    ///< t's place between the prepared samples, in [0, 1]
+  Vec3 vertex_at(int v, double a) const;  ///< vertex v blended between the samples at weight a
 
   std::string name_;
   Tris triangles_;

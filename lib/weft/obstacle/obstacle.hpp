@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "weft/core/binding.hpp"
 #include "weft/core/types.hpp"
 
 namespace weft::obstacle {
@@ -25,14 +26,7 @@ struct FieldStats {
   bool has_field = false;      ///< false for analytic shapes: nothing to report
 };
 
-/// Where a point rides on a body (pins on obstacles, sticky zones). A rigid body carries the point's own local
-/// coordinates; a deforming mesh carries the closest point of the nearest triangle (barycentric coordinates) and
-/// the offset from it in that triangle's frame, so the point follows the surface as it moves and deforms.
-struct Binding {
-  int triangle = -1;                ///< deforming mesh: the triangle; -1: rigid body
-  Vec3 barycentric = Vec3::Zero();  ///< on `triangle`
-  Vec3 local = Vec3::Zero();        ///< rigid: body coordinates (m); mesh: offset along (edge, in-plane, normal), m
-};
+using weft::Binding;  // core/binding.hpp
 
 class Obstacle {
  public:

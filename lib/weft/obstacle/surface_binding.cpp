@@ -41,14 +41,15 @@ std::vector<Binding> bind_to_mesh(const Tris& triangles, const Vec3s& positions,
   return out;
 }
 
+Vec3 mesh_bound_point(const Binding& b, const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+  return b.barycentric[0] * p0 + b.barycentric[1] * p1 + b.barycentric[2] * p2 + triangle_frame(p0, p1, p2) * b.local;
+}
+
 Vec3s mesh_bound_points(const Tris& triangles, const Vec3s& positions, const std::vector<Binding>& bindings) {
   Vec3s out(bindings.size());
   for (size_t i = 0; i < bindings.size(); ++i) {
-    const Binding& b = bindings[i];
-    const Tri& t = triangles[b.triangle];
-    const Vec3 &p0 = positions[t[0]], &p1 = positions[t[1]], &p2 = positions[t[2]];
-    out[i] =
-        b.barycentric[0] * p0 + b.barycentric[1] * p1 + b.barycentric[2] * p2 + triangle_frame(p0, p1, p2) * b.local;
+    const Tri& t = triangles[bindings[i].triangle];
+    out[i] = mesh_bound_point(bindings[i], positions[t[0]], positions[t[1]], positions[t[2]]);
   }
   return out;
 }

@@ -46,6 +46,8 @@ bool StickyZones::is_active(const Zone& zone, double t0, double t1) const {
   return t0 >= zone.t_begin - kTimeSlack && t1 <= zone.t_end + kTimeSlack;
 }
 
+bool StickyZones::is_in_window(const Zone& zone, double t) const { return is_active(zone, t, t); }
+
 Vec3s StickyZones::targets_of(const obstacle::Obstacles& obstacles, const Zone& zone, double t) const {
   if (zone.obstacle < 0) {
     Vec3s out(zone.bindings.size());
@@ -113,24 +115,23 @@ int StickyZones::broken() const {
 int StickyZones::held(double t) const {
   int n = 0;
   for (const Zone& z : zones_)
-    if (z.is_bound && t >= z.t_begin - kTimeSlack && t <= z.t_end + kTimeSlack)
-      n += static_cast<int>(std::count(z.is_broken.begin(), z.is_broken.end(), 0));
+    if (z.is_bound && is_in_window(z, t)) n += static_cast<int>(std::count(z.is_broken.begin(), z.is_broken.end(), 0));
   return n;
 }
 
-std::vector<StickyZones::ZoneState> StickyZones::state() const {
-  std::vector<ZoneState> out;
+std::vector<Attachments> StickyZones::state() const {
+  std::vector<Attachments> out;
   for (const Zone& z : zones_) out.push_back({z.is_bound, z.bindings, z.is_broken});
   return out;
 }
 
-void StickyZones::restore(const std::vector<ZoneState>& zones) {
+void StickyZones::restore(const std::vector<Attachments>& zones) {
   if (zones.size() != zones_.size())
     throw InputError("the checkpoint has " + std::to_string(zones.size()) + " sticky zones, the scene " +
                      std::to_string(zones_.size()));
   for (size_t k = 0; k < zones.size(); ++k) {
     Zone& z = zones_[k];
-    const ZoneState& c = zones[k];
+    const Attachments& c = zones[k];
     if (c.is_broken.size() != z.vertices.size() || (c.is_bound && c.bindings.size() != z.vertices.size()))
       throw InputError("the checkpoint's sticky zone " + std::to_string(k) + " has other points than the scene's");
     z.is_bound = c.is_bound;

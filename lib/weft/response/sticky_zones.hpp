@@ -39,15 +39,9 @@ class StickyZones {
   const std::vector<int>& vertices(int z) const { return zones_[z].vertices; }
   /// Per point of zone z: 1 once it has let go.
   const std::vector<char>& broken_points(int z) const { return zones_[z].is_broken; }
-  /// What a zone carries from step to step: whether it is bound, its bindings, which points let go.
-  struct ZoneState {
-    bool is_bound = false;
-    std::vector<obstacle::Binding> bindings;
-    std::vector<char> is_broken;
-  };
   /// The zones' state, for checkpoints, and its restoration; InputError when it does not fit the zones.
-  std::vector<ZoneState> state() const;
-  void restore(const std::vector<ZoneState>& zones);
+  std::vector<Attachments> state() const;
+  void restore(const std::vector<Attachments>& zones);
   /// The pull's weight at time t (s): 0 outside the window, ramping linearly over the fades, 1 between.
   double weight(int z, double t) const;
 
@@ -62,7 +56,8 @@ class StickyZones {
     std::vector<obstacle::Binding> bindings;  ///< per point, once bound (world: the point itself)
     std::vector<char> is_broken;
   };
-  bool is_active(const Zone& zone, double t0, double t1) const;
+  bool is_active(const Zone& zone, double t0, double t1) const;  ///< the step [t0, t1] lies in the window
+  bool is_in_window(const Zone& zone, double t) const;
   Vec3s targets_of(const obstacle::Obstacles& obstacles, const Zone& zone, double t) const;
 
   std::vector<Zone> zones_;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -38,15 +39,13 @@ std::vector<cache::ClothTopology> topologies_of(const model::ClothSystem& s) {
 }
 
 // The frame's statistics as cache columns: every number of its run.json entry (a scene writes the same ones every
-// frame), in the entry's order.
+// frame), in the entry's order; null (no obstacle, non-finite) as NaN.
 std::vector<std::pair<std::string, double>> stat_columns(const cache::FrameRecord& r) {
-  std::vector<std::pair<std::string, double>> out = {{"wall_seconds", r.wall_seconds},
-                                                     {"substeps", r.substeps},
-                                                     {"min_obstacle_distance", r.min_obstacle_distance},
-                                                     {"penetrating_vertices", r.penetrating_vertices},
-                                                     {"max_strain", r.max_strain}};
-  for (const auto& [key, value] : r.extra.items())
-    if (value.is_number()) out.emplace_back(key, value.get<double>());
+  std::vector<std::pair<std::string, double>> out;
+  const nlohmann::ordered_json entry = cache::frame_json(r);
+  for (const auto& [key, value] : entry.items())
+    if (key != "frame" && key != "time" && (value.is_number() || value.is_null()))
+      out.emplace_back(key, value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>());
   return out;
 }
 

@@ -88,8 +88,7 @@ World::World(const scene::Scene& scene)
   }
 }
 
-void World::restore(const State& state, const Vec3s& warm_start,
-                    const std::vector<response::StickyZones::ZoneState>& zones) {
+void World::restore(const State& state, const Vec3s& warm_start, const std::vector<Attachments>& zones) {
   const size_t n = system_.vertex_count;
   if (state.x.size() != n || state.v.size() != n || !(warm_start.empty() || warm_start.size() == n))
     throw InputError("the checkpoint holds " + std::to_string(state.x.size()) + " vertices, the scene " +

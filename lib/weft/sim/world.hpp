@@ -58,7 +58,7 @@ class World {
   const Vec3s& warm_start() const { return warm_start_; }
   /// Puts the world in a checkpointed state: positions, velocities and time, the solve's first guess, the sticky
   /// zones. InputError when the sizes do not fit this world.
-  void restore(const State& state, const Vec3s& warm_start, const std::vector<response::StickyZones::ZoneState>& zones);
+  void restore(const State& state, const Vec3s& warm_start, const std::vector<Attachments>& zones);
   /// Called at every frame start: what carries over from frame to frame only as a speed-up starts afresh (the
   /// cloth-cloth pair list), so a run resumed at a frame equals one that ran through it.
   void begin_frame();
