@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -157,43 +158,51 @@ int study_command(const StudyArgs& args) {
                                 "/runs/" + reference.run.name + ".log",
                             0, 0.0, "study");
     const std::string reference_cache = dir + "/runs/" + reference.run.name + "/cache.h5";
+    cache::DiffOptions window;
+    window.frames = args.frames;
+    // The chaos floor and the predictable horizon: how far, and from which frame on, a 1 nm nudge of the start
+    // carries the coarsest run.
+    double floor = 0.0;
+    int horizon = std::numeric_limits<int>::max();
+    for (const sim::StudyResult& r : results) {
+      if (r.run.nudge == 0.0 || r.exit_code != 0) continue;
+      const auto twin = std::find_if(results.begin(), results.end(), [&](const sim::StudyResult& t) {
+        return r.run.name == t.run.name + "_nudged_1nm";
+      });
+      if (twin->exit_code != 0) continue;
+      const cache::CacheDiff d = cache::diff_caches(dir + "/runs/" + twin->run.name + "/cache.h5",
+                                                    dir + "/runs/" + r.run.name + "/cache.h5", window);
+      sim::StudyResult f;
+      sim::add_errors(d, f);
+      floor = f.max_relative;
+      horizon = sim::predictable_horizon(d);
+      if (!d.frames.empty() && horizon >= d.frames.back().frame) horizon = std::numeric_limits<int>::max();
+    }
     bool is_complete = true;
     for (sim::StudyResult& r : results) {
       if (r.run.is_reference) continue;
       if (r.exit_code != 0 && r.exit_code != 4) {
         is_complete = false;
         r.max_deviation = r.max_relative = r.rms_deviation = r.rms_relative = INFINITY;
+        r.max_deviation_predictable = r.max_relative_predictable = INFINITY;
         continue;
       }
-      cache::DiffOptions window;
-      window.frames = args.frames;
-      sim::add_errors(cache::diff_caches(reference_cache, dir + "/runs/" + r.run.name + "/cache.h5", window), r);
+      sim::add_errors(cache::diff_caches(reference_cache, dir + "/runs/" + r.run.name + "/cache.h5", window), r,
+                      horizon);
     }
-    // The chaos floor: how far a 1 nm nudge of the start carries the coarsest run.
-    double floor = 0.0;
-    for (const sim::StudyResult& r : results) {
-      if (r.run.nudge == 0.0 || r.exit_code != 0) continue;
-      cache::DiffOptions window;
-      window.frames = args.frames;
-      const auto twin = std::find_if(results.begin(), results.end(), [&](const sim::StudyResult& t) {
-        return r.run.name == t.run.name + "_nudged_1nm";
-      });
-      sim::StudyResult f;
-      sim::add_errors(cache::diff_caches(dir + "/runs/" + twin->run.name + "/cache.h5",
-                                         dir + "/runs/" + r.run.name + "/cache.h5", window),
-                      f);
-      floor = f.max_relative;
-    }
+    const bool has_horizon = horizon != std::numeric_limits<int>::max();
     sim::mark_pareto(results);
-    cache::detail::write_file_atomically(dir + "/study.csv", sim::study_csv(results));
+    cache::detail::write_file_atomically(dir + "/study.csv", sim::study_csv(results, horizon));
     cache::detail::write_file_atomically(
-        dir + "/study.svg", sim::study_svg(results, "weft study: " + fs::path(args.scene).filename().string(), floor));
-    std::printf("\n%-20s %10s %9s %8s %10s %12s %12s %10s %6s %6s %6s\n", "run", "dt_max_s", "cg_tol", "wall_s",
-                "substeps", "max_dev_m", "rms_dev_m", "max_rel_%", "pen", "self", "front");
+        dir + "/study.svg",
+        sim::study_svg(results, "weft study: " + fs::path(args.scene).filename().string(), floor, horizon));
+    std::printf("\n%-20s %10s %9s %8s %10s %12s %12s %10s %10s %6s %6s %6s\n", "run", "dt_max_s", "cg_tol", "wall_s",
+                "substeps", "max_dev_m", "rms_dev_m", "max_rel_%", "pred_rel_%", "pen", "self", "front");
     for (const sim::StudyResult& r : results)
-      std::printf("%-20s %10.4g %9.2g %8.2f %10lld %12.3e %12.3e %10.4f %6d %6d %6s\n", r.run.name.c_str(),
+      std::printf("%-20s %10.4g %9.2g %8.2f %10lld %12.3e %12.3e %10.4f %10.4f %6d %6d %6s\n", r.run.name.c_str(),
                   r.run.dt_max, r.run.cg_tolerance, r.wall_seconds, r.substeps, r.max_deviation, r.rms_deviation,
-                  100.0 * r.max_relative, r.max_penetrating, r.max_self_intersections,
+                  100.0 * r.max_relative, 100.0 * r.max_relative_predictable, r.max_penetrating,
+                  r.max_self_intersections,
                   r.run.is_reference   ? "ref"
                   : r.run.nudge != 0.0 ? "nudge"
                   : r.is_pareto        ? "yes"
@@ -202,6 +211,14 @@ int study_command(const StudyArgs& args) {
         "\nchaos floor: a %g m nudge of the start moves the coarsest run by %.2g%% of the diagonal (max)%s\n",
         sim::kStudyNudge, 100.0 * floor,
         floor > 0.005 ? ": the scene amplifies small changes, so errors near this are not the settings' doing" : "");
+    if (has_horizon)
+      std::printf(
+          "predictable horizon: frame %d (the nudge has grown %gx by the next); pred_rel_%% is the error up "
+          "to it\n",
+          horizon, sim::kPredictableGrowth);
+    else
+      std::printf("predictable horizon: the whole shot (the nudge grows less than %gx); pred_rel_%% = max_rel_%%\n",
+                  sim::kPredictableGrowth);
     std::printf("wrote %s/study.csv and %s/study.svg\n", dir.c_str(), dir.c_str());
     return is_complete ? 0 : int(ExitCode::kSimulationFailed);
   });

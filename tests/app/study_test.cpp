@@ -32,7 +32,8 @@ TEST(StudyCli, ErrorFallsWithRunTimeAndTheOutputsAreWritten) {
     std::vector<std::string> cell;
     std::stringstream s(line);
     for (std::string c; std::getline(s, c, ',');) cell.push_back(c);
-    ASSERT_EQ(cell.size(), 15u) << line;
+    ASSERT_EQ(cell.size(), 18u) << line;
+    EXPECT_EQ(cell[15], "-1") << line;                          // no predictable horizon: the whole shot is predictable
     EXPECT_EQ(cell[5], "0") << line;                            // exit code
     if (cell[0].find("nudged") != std::string::npos) continue;  // the chaos-floor twin, not a rung
     if (cell[4] == "0") (cell[1] == "backward_euler" ? be_error : error).push_back(std::stod(cell[8]));
@@ -50,6 +51,7 @@ TEST(StudyCli, ErrorFallsWithRunTimeAndTheOutputsAreWritten) {
   EXPECT_NE(text.str().find("</svg>"), std::string::npos);
   // This drape does not amplify a 1 nm nudge: its chaos floor is far below every rung's error.
   EXPECT_NE(r.output.find("chaos floor: a 1e-09 m nudge"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("predictable horizon: the whole shot"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -58,5 +58,51 @@ TEST(Study, ErrorsFoldOverFramesAndANonFiniteFrameIsInfinite) {
   EXPECT_TRUE(std::isinf(r.max_deviation));
 }
 
+// A twin that stays within 1e4 nudges for frames 1-3 and leaves at frame 4 (as a drape's first fold does).
+cache::CacheDiff twin_leaving_at_frame_4() {
+  cache::CacheDiff d;
+  const double deviation[] = {1e-9, 4e-6, 9e-6, 2e-4, 5e-2};  // m; 4 um is the CG-tolerance noise seen in free fall
+  for (int k = 0; k < 5; ++k) {
+    cache::FrameDiff f;
+    f.frame = k + 1;
+    f.max_deviation = deviation[k];
+    d.frames.push_back(f);
+  }
+  return d;
+}
+
+TEST(Study, PredictableHorizonEndsBeforeTheNudgeHasGrownTenThousandfold) {
+  cache::CacheDiff d = twin_leaving_at_frame_4();
+  EXPECT_EQ(predictable_horizon(d, 1e-9), 3);
+  EXPECT_EQ(predictable_horizon(d, 1e-5), 5);  // a nudge 1e4 times larger: never left, the whole shot
+  d.frames[0].max_deviation = NAN;             // a non-finite first frame: nothing is predictable
+  EXPECT_EQ(predictable_horizon(d, 1e-9), 0);
+}
+
+TEST(Study, PredictableErrorsCountOnlyFramesUpToTheHorizon) {
+  cache::CacheDiff d;
+  for (int k = 0; k < 3; ++k) {
+    cache::FrameDiff f;
+    f.frame = 10 + k;
+    f.max_deviation = 0.001 * (k + 1), f.diagonal = 2.0, f.max_relative = f.max_deviation / 2.0;
+    d.frames.push_back(f);
+  }
+  StudyResult r;
+  add_errors(d, r, 11);
+  EXPECT_DOUBLE_EQ(r.max_deviation, 0.003);
+  EXPECT_DOUBLE_EQ(r.max_deviation_predictable, 0.002);  // frames 10 and 11
+  EXPECT_DOUBLE_EQ(r.max_relative_predictable, 0.001);
+  add_errors(d, r);  // no horizon: the whole shot
+  EXPECT_DOUBLE_EQ(r.max_deviation_predictable, 0.003);
+  std::vector<StudyResult> rows(1, r);
+  rows[0].max_relative = 0.0015;
+  rows[0].wall_seconds = 1.0;
+  EXPECT_NE(study_csv(rows, 11).find(",11,3.000000e-03,1.500000e-03\n"), std::string::npos);
+  rows.push_back(rows[0]);
+  rows[1].wall_seconds = 2.0;
+  EXPECT_NE(study_svg(rows, "t", 0.0, 11).find("hollow: frames to 11"), std::string::npos);
+  EXPECT_EQ(study_svg(rows, "t").find("hollow"), std::string::npos);  // whole shot predictable: one series
+}
+
 }  // namespace
 }  // namespace weft::sim

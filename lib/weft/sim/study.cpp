@@ -32,13 +32,24 @@ std::vector<StudyRun> study_ladder(double dt, double cg_tolerance, int levels, c
   return out;
 }
 
-void add_errors(const cache::CacheDiff& d, StudyResult& r) {
+int predictable_horizon(const cache::CacheDiff& twin, double nudge) {
+  for (size_t k = 0; k < twin.frames.size(); ++k)
+    if (!(twin.frames[k].max_deviation <= kPredictableGrowth * nudge)) return twin.frames[k].frame - 1;
+  return twin.frames.empty() ? std::numeric_limits<int>::max() : twin.frames.back().frame;
+}
+
+void add_errors(const cache::CacheDiff& d, StudyResult& r, int horizon) {
   double sum_squares = 0.0, diagonal_sum = 0.0;
-  r.max_deviation = r.max_relative = 0.0;
+  r.max_deviation = r.max_relative = r.max_deviation_predictable = r.max_relative_predictable = 0.0;
   for (const cache::FrameDiff& f : d.frames) {
     // NaN compares false: a run with non-finite positions gets an infinite error.
     r.max_deviation = f.non_finite > 0 ? INFINITY : std::max(r.max_deviation, f.max_deviation);
     r.max_relative = f.non_finite > 0 ? INFINITY : std::max(r.max_relative, f.max_relative);
+    if (f.frame <= horizon) {
+      r.max_deviation_predictable =
+          f.non_finite > 0 ? INFINITY : std::max(r.max_deviation_predictable, f.max_deviation);
+      r.max_relative_predictable = f.non_finite > 0 ? INFINITY : std::max(r.max_relative_predictable, f.max_relative);
+    }
     sum_squares += f.rms_deviation * f.rms_deviation;
     diagonal_sum += f.diagonal;
   }
@@ -59,22 +70,24 @@ void mark_pareto(std::vector<StudyResult>& results) {
   }
 }
 
-std::string study_csv(const std::vector<StudyResult>& results) {
+std::string study_csv(const std::vector<StudyResult>& results, int horizon) {
   std::ostringstream s;
-  s << "name,integrator,dt_max_s,cg_tolerance,is_reference,exit_code,wall_seconds,substeps,max_deviation_m,rms_"
-       "deviation_m,"
-       "max_relative,rms_relative,max_penetrating_vertices,max_self_intersections,is_pareto\n";
+  s << "name,integrator,dt_max_s,cg_tolerance,is_reference,exit_code,wall_seconds,substeps,max_deviation_m,"
+       "rms_deviation_m,max_relative,rms_relative,max_penetrating_vertices,max_self_intersections,is_pareto,"
+       "predictable_horizon_frame,max_deviation_predictable_m,max_relative_predictable\n";
   for (const StudyResult& r : results)
     s << r.run.name << "," << r.run.integrator << "," << number(r.run.dt_max, "%.9g") << ","
       << number(r.run.cg_tolerance, "%.9g") << "," << r.run.is_reference << "," << r.exit_code << ","
       << number(r.wall_seconds, "%.4f") << "," << r.substeps << "," << number(r.max_deviation, "%.6e") << ","
       << number(r.rms_deviation, "%.6e") << "," << number(r.max_relative, "%.6e") << ","
       << number(r.rms_relative, "%.6e") << "," << r.max_penetrating << "," << r.max_self_intersections << ","
-      << r.is_pareto << "\n";
+      << r.is_pareto << "," << (horizon == std::numeric_limits<int>::max() ? -1 : horizon) << ","
+      << number(r.max_deviation_predictable, "%.6e") << "," << number(r.max_relative_predictable, "%.6e") << "\n";
   return s.str();
 }
 
-std::string study_svg(const std::vector<StudyResult>& results, const std::string& title, double floor) {
+std::string study_svg(const std::vector<StudyResult>& results, const std::string& title, double floor, int horizon) {
+  const bool has_window = horizon != std::numeric_limits<int>::max();
   // Plot area and decade ranges that hold every finished, non-reference run with a positive error.
   const double width = 640, height = 440, left = 80, right = 150, top = 40, bottom = 60;
   std::vector<const StudyResult*> points;
@@ -87,6 +100,8 @@ std::string study_svg(const std::vector<StudyResult>& results, const std::string
     x_lo = std::min(x_lo, std::log10(r->wall_seconds)), x_hi = std::max(x_hi, std::log10(r->wall_seconds));
     y_lo = std::min(y_lo, std::log10(100.0 * r->max_relative)),
     y_hi = std::max(y_hi, std::log10(100.0 * r->max_relative));
+    if (has_window && r->max_relative_predictable > 0.0 && std::isfinite(r->max_relative_predictable))
+      y_lo = std::min(y_lo, std::log10(100.0 * r->max_relative_predictable));
   }
   if (points.empty()) x_lo = y_lo = 0.0, x_hi = y_hi = 1.0;
   if (floor > 0.0) y_lo = std::min(y_lo, std::log10(100.0 * floor)), y_hi = std::max(y_hi, std::log10(100.0 * floor));
@@ -134,6 +149,25 @@ std::string study_svg(const std::vector<StudyResult>& results, const std::string
     s << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"5\" fill=\"" << (r->is_pareto ? "#c33" : "#36c")
       << "\"/>\n<text x=\"" << x + 8 << "\" y=\"" << y - 6 << "\">" << r->run.name << "</text>\n";
   }
+  // The predictable window's errors, joined in order of time: what the settings themselves cost.
+  std::vector<const StudyResult*> window;
+  for (const StudyResult* r : points)
+    if (has_window && r->max_relative_predictable > 0.0 && std::isfinite(r->max_relative_predictable))
+      window.push_back(r);
+  std::sort(window.begin(), window.end(), [](auto* a, auto* b) { return a->wall_seconds < b->wall_seconds; });
+  if (window.size() > 1) {
+    s << "<polyline fill=\"none\" stroke=\"#36c\" stroke-dasharray=\"4 3\" points=\"";
+    for (const StudyResult* r : window)
+      s << px(r->wall_seconds) << "," << py(100.0 * r->max_relative_predictable) << " ";
+    s << "\"/>\n";
+  }
+  for (const StudyResult* r : window)
+    s << "<circle cx=\"" << px(r->wall_seconds) << "\" cy=\"" << py(100.0 * r->max_relative_predictable)
+      << "\" r=\"5\" fill=\"white\" stroke=\"#36c\" stroke-width=\"2\"/>\n";
+  if (!window.empty())
+    s << "<text x=\"" << width - right + 10 << "\" y=\"" << top + 28 << "\" fill=\"#36c\">hollow: frames to " << horizon
+      << "</text>\n<text x=\"" << width - right + 10 << "\" y=\"" << top + 44
+      << "\" fill=\"#36c\">(before chaos)</text>\n";
   if (floor > 0.0) {
     const double y = py(100.0 * floor);
     s << "<line x1=\"" << left << "\" y1=\"" << y << "\" x2=\"" << width - right << "\" y2=\"" << y

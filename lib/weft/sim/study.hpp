@@ -1,6 +1,7 @@
 #pragma once
 // `weft study`: error against run time. A ladder of accuracy settings, each run compared with a reference run at a
 // finer setting; the table, its CSV and a log-log plot with the Pareto front.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct StudyRun {
 
 /// The nudge of the sensitivity run, m: far below any setting's effect, far above round-off.
 inline constexpr double kStudyNudge = 1e-9;
+/// A frame is predictable while the nudge has grown less than this many times. Ten thousand (10 um for 1 nm)
+/// stays clear of the solver tolerance's own effect (the nudge changes CG iteration counts: up to 4 um measured on
+/// sphere_drape's free fall) and is met at the first fold of a drape, where the growth is many decades in a frame.
+inline constexpr double kPredictableGrowth = 1e4;
 
 /// Rungs j = 0..levels-1 with dt_max = dt / 2^j and cg_tolerance = tolerance / 2^j for `integrator` (names
 /// prefixed "be_" for backward Euler); with `has_reference`, then the reference two halvings past the last rung.
@@ -36,23 +41,35 @@ struct StudyResult {
   int exit_code = 0;
   double wall_seconds = 0.0;
   long long substeps = 0;
-  double max_deviation = 0.0;       ///< m, over all frames and vertices, against the reference
-  double rms_deviation = 0.0;       ///< m, over all frames and vertices
-  double max_relative = 0.0;        ///< max over frames of the frame's max deviation / the reference's box diagonal
-  double rms_relative = 0.0;        ///< rms_deviation / the mean box diagonal
-  int max_penetrating = 0;          ///< largest penetrating_vertices of a frame
-  int max_self_intersections = -1;  ///< largest self_intersections of a frame; -1 without self-collision
-  bool is_pareto = false;           ///< no other run is both faster and more accurate
+  double max_deviation = 0.0;  ///< m, over all frames and vertices, against the reference
+  double rms_deviation = 0.0;  ///< m, over all frames and vertices
+  double max_relative = 0.0;   ///< max over frames of the frame's max deviation / the reference's box diagonal
+  double rms_relative = 0.0;   ///< rms_deviation / the mean box diagonal
+  double max_deviation_predictable = 0.0;  ///< m, max over the frames up to the predictable horizon
+  double max_relative_predictable = 0.0;   ///< likewise, relative to each frame's box diagonal
+  int max_penetrating = 0;                 ///< largest penetrating_vertices of a frame
+  int max_self_intersections = -1;         ///< largest self_intersections of a frame; -1 without self-collision
+  bool is_pareto = false;                  ///< no other run is both faster and more accurate
 };
 
-/// Folds a frame-by-frame comparison with the reference into `r` (deviations and relative ones).
-void add_errors(const cache::CacheDiff& d, StudyResult& r);
+/// The last frame up to which the nudged twin stays within kPredictableGrowth times its nudge of its base run
+/// (`twin` compares the two), or the last compared frame when it always does: past it, the scene amplifies any
+/// change by decades, and errors there are the scene's, not the settings'. The first frame minus one when even that
+/// one is past.
+int predictable_horizon(const cache::CacheDiff& twin, double nudge = kStudyNudge);
+
+/// Folds a frame-by-frame comparison with the reference into `r`: deviations and relative ones over all frames,
+/// and over the frames up to `horizon` (a frame number).
+void add_errors(const cache::CacheDiff& d, StudyResult& r, int horizon = std::numeric_limits<int>::max());
 /// Marks the runs no other (non-reference, finished) run beats in both wall time and max deviation.
 void mark_pareto(std::vector<StudyResult>& results);
 /// study.csv: a header and one row per run.
-std::string study_csv(const std::vector<StudyResult>& results);
+/// `horizon` is the predictable horizon's frame, written in every row.
+std::string study_csv(const std::vector<StudyResult>& results, int horizon = std::numeric_limits<int>::max());
 /// A log-log SVG of max relative deviation against wall time: one labelled point per run, the front joined.
-/// `floor` (a fraction of the diagonal, or <= 0 for none) is drawn as a dashed line: the chaos floor.
-std::string study_svg(const std::vector<StudyResult>& results, const std::string& title, double floor = 0.0);
+/// `floor` (a fraction of the diagonal, or <= 0 for none) is drawn as a dashed line: the chaos floor. With a
+/// `horizon` frame before the shot's end, each run's error up to it is drawn too, hollow and joined dashed.
+std::string study_svg(const std::vector<StudyResult>& results, const std::string& title, double floor = 0.0,
+                      int horizon = std::numeric_limits<int>::max());
 
 }  // namespace weft::sim
