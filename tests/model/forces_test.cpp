@@ -212,6 +212,71 @@ TEST(BendingForces, AreTheNegativeEnergyGradient) {
   expect_negative_energy_gradient(s, x, 1e-7, 1e-9, 1e-6);
 }
 
+// The patch with membrane stiffness and all damping zeroed: only the hinges' stiffness is left in the matrix.
+ClothSystem bending_only() {
+  ClothSystem s = build_cloth_system({small_patch()});
+  for (TriangleRest& t : s.tri_rest) t.k_stretch = t.k_shear = t.damping = 0.0;
+  for (Hinge& h : s.hinges) h.damping = 0.0;
+  return s;
+}
+
+TEST(DampingMatrix, HingeTermsAreTheBendingStiffnessAtRest) {
+  // At rest (flat) the left-out curvature term c (sin(theta/2) - sin(theta0/2)) du/dx is zero, so one second of
+  // stiffness time gives the exact Jacobian: K v = -(f(x + e v) - f(x - e v)) / 2e, truncation O(e^2) ~ 1e-14 of
+  // the ~1e-3 N/m entries, round-off eps |f| / e ~ 1e-20 / 1e-7. The wing tips, joined by no edge, are coupled.
+  const ClothSystem s = bending_only();
+  InternalForces forces(s, true), probe(s);
+  Vec3s f, kv, fp, fm;
+  forces.elastic(s.rest, f);
+  forces.set_stiffness_time(1.0);
+  const DampingMatrix& d = forces.damping_matrix();
+  const Vec3s v = perturbed(Vec3s(s.vertex_count, Vec3::Zero()), 1.0, 61);
+  d.multiply(v, kv);
+  const double e = 1e-7;
+  Vec3s xp = s.rest, xm = s.rest;
+  for (int i = 0; i < s.vertex_count; ++i) xp[i] += e * v[i], xm[i] -= e * v[i];
+  probe.elastic(xp, fp);
+  probe.elastic(xm, fm);
+  double scale = 0.0;
+  for (const Vec3& k : kv) scale = std::max(scale, k.norm());
+  ASSERT_GT(scale, 0.0);
+  for (int i = 0; i < s.vertex_count; ++i) {
+    const Vec3 numeric = -(fp[i] - fm[i]) / (2 * e);
+    EXPECT_LT((kv[i] - numeric).norm(), 1e-6 * scale) << "vertex " << i;
+  }
+  // Without implicit bending the same call holds no hinge term.
+  InternalForces plain(s);
+  plain.elastic(s.rest, f);
+  plain.set_stiffness_time(1.0);
+  plain.damping_matrix().multiply(v, kv);
+  for (const Vec3& k : kv) EXPECT_EQ(k.norm(), 0.0);
+}
+
+TEST(DampingMatrix, HingeTermsHoldTheBendingDampingAndStaySymmetric) {
+  // Bending damping (seed equation 3.20) at a bent state: -D v equals bending_damping(v) to round-off, and
+  // D is symmetric (a.Db = b.Da) and positive semi-definite.
+  ClothSystem s = build_cloth_system({small_patch()});
+  for (TriangleRest& t : s.tri_rest) t.k_stretch = t.k_shear = t.damping = 0.0;
+  InternalForces forces(s, true);
+  Vec3s f, dv, fb;
+  forces.elastic(perturbed(s.rest, 0.03, 62), f);
+  forces.set_stiffness_time(1e-12);  // the stiffness part vanishes next to the damping
+  const DampingMatrix& d = forces.damping_matrix();
+  const Vec3s a = perturbed(Vec3s(s.vertex_count, Vec3::Zero()), 1.0, 63);
+  const Vec3s b = perturbed(Vec3s(s.vertex_count, Vec3::Zero()), 1.0, 64);
+  d.multiply(a, dv);
+  forces.bending_damping(a, fb);
+  double scale = 0.0, ada = 0.0;
+  for (int i = 0; i < s.vertex_count; ++i) scale = std::max(scale, fb[i].norm()), ada += a[i].dot(dv[i]);
+  for (int i = 0; i < s.vertex_count; ++i) EXPECT_LT((dv[i] + fb[i]).norm(), 1e-9 * scale) << "vertex " << i;
+  EXPECT_GE(ada, 0.0);
+  Vec3s db;
+  d.multiply(b, db);
+  double adb = 0.0, bda = 0.0;
+  for (int i = 0; i < s.vertex_count; ++i) adb += a[i].dot(db[i]), bda += b[i].dot(dv[i]);
+  EXPECT_NEAR(adb, bda, 1e-12 * (std::abs(adb) + 1e-12));
+}
+
 TEST(ClothSystem, LumpedMassIsDensityTimesArea) {
   const ClothSystem s = build_cloth_system({small_patch()});
   double total = 0;

@@ -29,7 +29,7 @@ TEST(BackwardEuler, StiffClothIsStableAtStepsFarPastTheExplicitLimit) {
   const scene::Scene bridson = hanging("bridson2003", 1e5, 24, 1.0 / 24);
   World world(be);
   const World reference(bridson);
-  // The membrane no longer bounds the step; bending and the tension's geometric part do.
+  // Neither membrane nor bending bounds the step any more; only the tension's geometric part does.
   EXPECT_GT(world.stable_dt(), 10.0 * reference.stable_dt());
   Stepper stepper(world);
   for (int f = 2; f <= be.frames.end; ++f) {
@@ -55,6 +55,46 @@ TEST(BackwardEuler, ComesToRestInTheShapeTheDefaultSchemeGives) {
   for (size_t i = 0; i < a.state().x.size(); ++i) apart = std::max(apart, (a.state().x[i] - b.state().x[i]).norm());
   // 3 mm on a 0.5 m sheet: what is left of the swing after 3 s, and the strain limit's and solver's tolerances.
   EXPECT_LT(apart, 3e-3);
+}
+
+// A 0.3 m x 0.1 m strip clamped along its x = 0 edge (the first vertex of each of the 8 rows of 24), bending rigidity B
+// (N*m), drooping for `frames` frames.
+scene::Scene cantilever(const std::string& integrator, double rigidity, int frames, double dt_max) {
+  return scene::load_scene_text(R"({"frames": {"end": )" + std::to_string(frames) + R"(, "fps": 24},
+    "solver": {"integrator": ")" + integrator +
+                                    R"(", "dt_max": )" + std::to_string(dt_max) + R"(},
+    "cloths": [{"name": "strip", "mesh": {"grid": {"size": [0.3, 0.1], "resolution": [24, 8]}},
+                "transform": {"translate": [0.15, 1, 0]},
+                "material": {"preset": "cotton", "bending_stiffness": )" +
+                                    std::to_string(rigidity) + R"(},
+                "pins": [{"vertices": [0, 24, 48, 72, 96, 120, 144, 168]}]}]})",
+                                "cantilever.json", ".");
+}
+
+// Max vertex distance (m) between two runs of `frames` frames, over all frames.
+double max_apart(const scene::Scene& sa, const scene::Scene& sb) {
+  World a(sa), b(sb);
+  Stepper pa(a), pb(b);
+  double apart = 0.0;
+  for (int f = 2; f <= sa.frames.end; ++f) {
+    pa.advance_to(sa.frames.time_of(f), f), pb.advance_to(sb.frames.time_of(f), f);
+    for (size_t i = 0; i < a.state().x.size(); ++i) apart = std::max(apart, (a.state().x[i] - b.state().x[i]).norm());
+  }
+  return apart;
+}
+
+TEST(BackwardEuler, StiffBendingIsImplicitAndConvergesToTheDefaultScheme) {
+  // B = 1e-3 N*m (stiff leather, 100x cotton) on 12.5 mm edges: the hinges bound the default scheme's step (about
+  // 65 us), not backward Euler's, whose hinge stiffness and damping are in the solve.
+  const scene::Scene reference = cantilever("bridson2003", 1e-3, 12, 1.0 / 240);
+  const scene::Scene coarse = cantilever("backward_euler", 1e-3, 12, 1.0 / 240);
+  const scene::Scene fine = cantilever("backward_euler", 1e-3, 12, 1.0 / 960);
+  EXPECT_GT(World(coarse).stable_dt(), 10.0 * World(reference).stable_dt());
+  // Over the first half second of the droop (the tip falls about 8 cm): first order, so a quarter of the step
+  // takes the deviation from the second-order scheme down by more than half (measured 6.2 mm to 2.5 mm).
+  const double coarse_apart = max_apart(reference, coarse), fine_apart = max_apart(reference, fine);
+  EXPECT_LT(coarse_apart, 0.01);
+  EXPECT_LT(fine_apart, 0.5 * coarse_apart) << "coarse " << coarse_apart;
 }
 
 }  // namespace

@@ -3,8 +3,11 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <utility>
+
+#include "weft/core/check.hpp"
 
 namespace weft::model {
 namespace {
@@ -30,15 +33,22 @@ void flatten(const std::vector<std::vector<T>>& lists, std::vector<int>& start, 
 
 }  // namespace
 
-DampingMatrix::DampingMatrix(const ClothSystem& s) : system_(s) {
+DampingMatrix::DampingMatrix(const ClothSystem& s, bool has_hinges) : system_(s) {
   const int n = s.vertex_count;
   std::vector<std::vector<Neighbour>> rows(n);
-  std::map<std::pair<int, int>, int> edge_of;
-  for (int e = 0; e < int(s.edges.size()); ++e) {
-    rows[s.edges[e].a].push_back({s.edges[e].b, e, true});
-    rows[s.edges[e].b].push_back({s.edges[e].a, e, false});
-    edge_of[{s.edges[e].a, s.edges[e].b}] = e;
-  }
+  std::map<std::pair<int, int>, int> edge_of;  // links: the edges, then wing-tip pairs no edge joins
+  std::vector<std::pair<int, int>> links;
+  const auto link = [&](int a, int b, bool is_edge) {
+    if (!is_edge && (edge_of.count({a, b}) || edge_of.count({b, a}))) return;
+    const int e = int(links.size());
+    links.push_back({a, b});
+    rows[a].push_back({b, e, true});
+    rows[b].push_back({a, e, false});
+    edge_of[{a, b}] = e;
+  };
+  for (const Edge& e : s.edges) link(e.a, e.b, true);
+  if (has_hinges)
+    for (const Hinge& h : s.hinges) link(h.v[0], h.v[1], false);
   // Greedy colouring in vertex order: deterministic, three colours on a regular triangle grid.
   std::vector<int> color(n, -1);
   for (int i = 0; i < n; ++i) {
@@ -75,12 +85,47 @@ DampingMatrix::DampingMatrix(const ClothSystem& s) : system_(s) {
   }
   flatten(diagonal_terms, diagonal_terms_start_, diagonal_terms_);
   flatten(edge_terms, edge_terms_start_, edge_terms_);
+  if (has_hinges) {
+    std::vector<std::vector<HingeContribution>> diagonal_hinges(n), link_hinges(links.size());
+    for (int h = 0; h < int(s.hinges.size()); ++h) {
+      for (int a = 0; a < 4; ++a) {
+        for (int b = 0; b < 4; ++b) {
+          const int va = s.hinges[h].v[a], vb = s.hinges[h].v[b];
+          if (va == vb) {
+            diagonal_hinges[va].push_back({h, a, b});
+          } else if (auto it = edge_of.find({va, vb}); it != edge_of.end()) {
+            link_hinges[it->second].push_back({h, a, b});  // (vb, va) is its transpose
+          }
+        }
+      }
+    }
+    flatten(diagonal_hinges, diagonal_hinge_start_, diagonal_hinge_terms_);
+    flatten(link_hinges, link_hinge_start_, link_hinge_terms_);
+  }
   diagonal_.assign(n, Mat3::Zero());
-  edge_block_.assign(s.edges.size(), Mat3::Zero());
+  edge_block_.assign(links.size(), Mat3::Zero());
 }
 
-void DampingMatrix::assemble(const std::vector<Mat32>& deformation, double stiffness_time) {
+void DampingMatrix::assemble(const std::vector<Mat32>& deformation, double stiffness_time,
+                             const std::vector<HingeModes>* hinges) {
   const ClothSystem& s = system_;
+  WEFT_CHECK(hinges == nullptr || !diagonal_hinge_start_.empty());
+  // Hinge weight d + h c cos(theta/2) / 2: the damping of seed equation 3.20, and h times the Gauss-Newton part
+  // c (d sin(theta/2) / d theta) u u^T of the stiffness of 3.19 (the curvature term c sin u' is left out: it is
+  // indefinite, and small while hinges bend little in a step).
+  auto sum_hinges = [&](const std::vector<int>& start, const std::vector<HingeContribution>& terms, size_t k) {
+    Mat3 sum = Mat3::Zero();
+    if (hinges == nullptr) return sum;
+    for (int c = start[k]; c < start[k + 1]; ++c) {
+      const HingeContribution& q = terms[c];
+      const HingeModes& m = (*hinges)[q.hinge];
+      if (m.is_degenerate) continue;
+      const Hinge& h = s.hinges[q.hinge];
+      const double cos_half = std::sqrt(std::max(0.0, 1.0 - m.sin_half * m.sin_half));
+      sum.noalias() += (h.damping + stiffness_time * 0.5 * h.stiffness * cos_half) * (m.u[q.a] * m.u[q.b].transpose());
+    }
+    return sum;
+  };
   auto sum_terms = [&](const std::vector<int>& start, const std::vector<Contribution>& terms, size_t k) {
     Mat3 sum = Mat3::Zero();
     for (int c = start[k]; c < start[k + 1]; ++c) {
@@ -95,10 +140,14 @@ void DampingMatrix::assemble(const std::vector<Mat32>& deformation, double stiff
     return sum;
   };
   tbb::parallel_for(tbb::blocked_range<size_t>(0, diagonal_.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t k = r.begin(); k != r.end(); ++k) diagonal_[k] = sum_terms(diagonal_terms_start_, diagonal_terms_, k);
+    for (size_t k = r.begin(); k != r.end(); ++k)
+      diagonal_[k] = sum_terms(diagonal_terms_start_, diagonal_terms_, k) +
+                     sum_hinges(diagonal_hinge_start_, diagonal_hinge_terms_, k);
   });
   tbb::parallel_for(tbb::blocked_range<size_t>(0, edge_block_.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t k = r.begin(); k != r.end(); ++k) edge_block_[k] = sum_terms(edge_terms_start_, edge_terms_, k);
+    for (size_t k = r.begin(); k != r.end(); ++k)
+      edge_block_[k] = (k < s.edges.size() ? sum_terms(edge_terms_start_, edge_terms_, k) : Mat3(Mat3::Zero())) +
+                       sum_hinges(link_hinge_start_, link_hinge_terms_, k);
   });
 }
 

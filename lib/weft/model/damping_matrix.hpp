@@ -8,19 +8,24 @@
 #include <array>
 #include <vector>
 
+#include "weft/model/bending.hpp"
 #include "weft/model/cloth_system.hpp"
 
 namespace weft::model {
 
 class DampingMatrix {
  public:
-  /// The sparsity of the system: its vertices and edges.
-  explicit DampingMatrix(const ClothSystem& system);
+  /// The sparsity of the system: its vertices and edges, and with `has_hinges` also each hinge's wing tips (x1, x2),
+  /// which a hinge couples though no edge joins them.
+  explicit DampingMatrix(const ClothSystem& system, bool has_hinges = false);
 
   /// Assembles D (N s/m) from the triangles' deformation gradients F (#T, at the linearisation positions). With
   /// `stiffness_time` h (s) > 0 each triangle's time constant tau becomes tau + h: the matrix then also holds h times
-  /// the membrane's Gauss-Newton stiffness K = sum area F C F^T (D = tau K), as a backward Euler step needs.
-  void assemble(const std::vector<Mat32>& deformation, double stiffness_time = 0.0);
+  /// the membrane's Gauss-Newton stiffness K = sum area F C F^T (D = tau K), as a backward Euler step needs. With
+  /// `hinges` (the modes at the linearisation positions, #hinges; needs `has_hinges`) it also holds each hinge's
+  /// damping d and h times its Gauss-Newton stiffness: (d + h c cos(theta/2) / 2) u u^T (seed equations 3.19-3.20).
+  void assemble(const std::vector<Mat32>& deformation, double stiffness_time = 0.0,
+                const std::vector<HingeModes>* hinges = nullptr);
   /// out = D v, the negative of the damping forces for velocities v (m/s).
   void multiply(const Vec3s& v, Vec3s& out) const;
   /// Row i of D v, for solvers that fuse the product into their own loops.
@@ -59,6 +64,10 @@ class DampingMatrix {
     int triangle;
     int a, b;  // corners
   };
+  struct HingeContribution {
+    int hinge;
+    int a, b;  // corners: the block gets u_a u_b^T
+  };
   const ClothSystem& system_;
   std::vector<int> row_start_;  // #V + 1
   std::vector<int> row_split_;  // #V, first neighbour of higher colour
@@ -67,7 +76,10 @@ class DampingMatrix {
   // Per vertex, then per edge: the (triangle, corner, corner) terms summed into its block, in triangle order.
   std::vector<int> diagonal_terms_start_, edge_terms_start_;
   std::vector<Contribution> diagonal_terms_, edge_terms_;
-  std::vector<Mat3> diagonal_, edge_block_;
+  // Likewise the hinge terms, per vertex and per link (edges, then wing-tip pairs); empty without has_hinges.
+  std::vector<int> diagonal_hinge_start_, link_hinge_start_;
+  std::vector<HingeContribution> diagonal_hinge_terms_, link_hinge_terms_;
+  std::vector<Mat3> diagonal_, edge_block_;  // edge_block_: one per link
 };
 
 }  // namespace weft::model

@@ -18,13 +18,14 @@ void parallel_over(size_t n, F&& body) {
 
 }  // namespace
 
-InternalForces::InternalForces(const ClothSystem& system)
+InternalForces::InternalForces(const ClothSystem& system, bool is_bending_implicit)
     : system_(system),
+      is_bending_implicit_(is_bending_implicit),
       deformation_(system.triangles.size()),
       modes_(system.hinges.size()),
       tri_force_(3 * system.triangles.size()),
       hinge_force_(4 * system.hinges.size()),
-      damping_matrix_(system) {}
+      damping_matrix_(system, is_bending_implicit) {}
 
 void InternalForces::elastic(const Vec3s& x, Vec3s& f) {
   const ClothSystem& s = system_;
@@ -89,7 +90,9 @@ void InternalForces::gather_into(Vec3s& f, bool has_triangles, bool has_hinges) 
 }
 
 const DampingMatrix& InternalForces::damping_matrix() {
-  if (!is_assembled_) damping_matrix_.assemble(deformation_, stiffness_time_);
+  if (!is_assembled_)
+    damping_matrix_.assemble(deformation_, stiffness_time_,
+                             is_bending_implicit_ && stiffness_time_ > 0.0 ? &modes_ : nullptr);
   is_assembled_ = true;
   is_plain_ = stiffness_time_ == 0.0;
   return damping_matrix_;

@@ -13,7 +13,11 @@ namespace weft::model {
 
 class InternalForces {
  public:
-  explicit InternalForces(const ClothSystem& system);
+  /// With `is_bending_implicit`, damping_matrix() also holds the hinges' damping and, with a stiffness time, their
+  /// stiffness (backward Euler); bending_damping() is then for diagnostics only.
+  explicit InternalForces(const ClothSystem& system, bool is_bending_implicit = false);
+  /// Whether damping_matrix() holds the hinge terms.
+  bool is_bending_implicit() const { return is_bending_implicit_; }
 
   /// Elastic forces f (#V x 3, N) at positions x (m); also linearises the damping operator at x.
   void elastic(const Vec3s& x, Vec3s& f);
@@ -25,7 +29,8 @@ class InternalForces {
   /// bound of max_bending_damping_rate().
   void bending_damping(const Vec3s& v, Vec3s& f);
   /// The membrane damping matrix D assembled at the last elastic() positions (damping forces are -D v), plus
-  /// stiffness_time() times the membrane stiffness (DampingMatrix::assemble).
+  /// stiffness_time() times the membrane stiffness, and with implicit bending and a stiffness time the hinge terms
+  /// (DampingMatrix::assemble).
   const DampingMatrix& damping_matrix();
   /// Makes damping_matrix() hold `seconds` (s) times the membrane stiffness as well: 0 for the Bridson 2003 step,
   /// dt for backward Euler. damping() is unaffected.
@@ -39,6 +44,7 @@ class InternalForces {
   void gather_into(Vec3s& f, bool has_triangles, bool has_hinges) const;  // per-vertex sums in slot order
 
   const ClothSystem& system_;
+  bool is_bending_implicit_ = false;
   std::vector<Mat32> deformation_;  // per triangle, at the linearisation positions
   std::vector<HingeModes> modes_;   // per hinge, at the linearisation positions
   Vec3s tri_force_;                 // 3 per triangle, indexed by incidence slot

@@ -80,15 +80,15 @@ double stable_timestep(const StabilityLimits& l, double cfl, double strain) {
 }
 
 double backward_euler_timestep(const StabilityLimits& l, double cfl, double strain) {
-  // As stable_timestep, with the material stiffness moved into the implicit part: its damping grows from tau to
-  // tau + dt, so a dt^2 - (b + w_mat^2 dt / 2) dt <= cfl^2 with a, b as there and no w_mat^2 in a.
+  // As stable_timestep, with the material stiffness of membrane and hinges in the implicit part (their damping grows
+  // from tau to tau + dt): a dt^2 - (b + (w_mat^2 + w_bend^2) dt / 2) dt <= cfl^2 with b as there and only the
+  // tension's geometric stiffness in a. Bending damping is implicit too: no bound of its own.
   const double w_mat2 = l.membrane_frequency * l.membrane_frequency * (1.0 + 2.0 * strain);
   const double w_geo2 = l.membrane_frequency * l.membrane_frequency * strain;
   const double w_bend2 = l.bending_frequency * l.bending_frequency;
-  const double a = 0.25 * (w_geo2 + w_bend2) - 0.5 * w_mat2, b = 0.5 * l.damping_time * w_mat2;
+  const double a = 0.25 * w_geo2 - 0.5 * (w_mat2 + w_bend2), b = 0.5 * l.damping_time * w_mat2;
   double dt = std::numeric_limits<double>::infinity();
   if (a > 0.0) dt = (b + std::sqrt(b * b + 4.0 * a * cfl * cfl)) / (2.0 * a);
-  if (l.bending_damping_rate > 0.0) dt = std::min(dt, cfl * 2.0 / l.bending_damping_rate);
   return dt;
 }
 

@@ -21,9 +21,9 @@ struct StabilityLimits {
 /// Measures the limits of a system (two power iterations and a pass over the hinges).
 StabilityLimits stability_limits(const ClothSystem& system);
 
-/// Largest stable dt (s) of the backward Euler step, by stable_timestep's mode estimate: the membrane's material
-/// stiffness is implicit with damping time tau + dt, so only bending and the tension's geometric stiffness are
-/// explicit (no bound when the material part outweighs them), and bending damping.
+/// Largest stable dt (s) of the backward Euler step, by stable_timestep's mode estimate: the material stiffness of
+/// membrane and hinges is implicit (the membrane's with damping time tau + dt), and so is all damping, so only the
+/// tension's geometric stiffness is explicit: no bound when the material part outweighs it.
 double backward_euler_timestep(const StabilityLimits& l, double cfl, double strain);
 
 /// Largest stable dt (s) for those limits, with safety factor `cfl` in (0, 1] and strain limit `strain`.

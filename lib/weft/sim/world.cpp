@@ -27,7 +27,7 @@ bool is_finite(const Vec3s& a) {
 
 World::World(const scene::Scene& scene)
     : system_(model::build_cloth_system(scene.cloths)),
-      forces_(system_),
+      forces_(system_, scene.solver.integrator == scene::Integrator::kBackwardEuler),
       obstacles_(obstacle::make_obstacles(scene)),
       sticky_(scene, system_),
       solver_(scene.solver),
@@ -174,6 +174,7 @@ response::ContactReport World::respond(double t1, double dt, const std::vector<c
 }
 
 Vec3s World::explicit_forces(const Vec3s& v) {
+  if (forces_.is_bending_implicit()) return f_elastic_;  // bending damping is in the solve's matrix
   Vec3s f;
   forces_.bending_damping(v, f);
   for (int i = 0; i < system_.vertex_count; ++i) f[i] += f_elastic_[i];
@@ -229,8 +230,8 @@ StepReport World::step(double t1, bool is_strict) {
 
 integrate::SolveReport World::implicit_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out) {
   // Linearised backward Euler (Baraff and Witkin 1998), one Newton step: M (v1 - v0) = dt (f(x0) - dt K v1 - D v1)
-  // with K the membrane's Gauss-Newton stiffness (D = tau K), i.e. (M + dt (tau + dt) K) v1 = M v0 + dt f(x0):
-  // the damped solve with the time constant tau + dt over the whole step. Bending stays explicit.
+  // with K the Gauss-Newton stiffness of membrane and hinges and D their damping (the membrane's D = tau K), i.e.
+  // (M + dt D + dt^2 K) v1 = M v0 + dt f(x0): the damped solve over the whole step, every force implicit.
   forces_.set_stiffness_time(dt);
   const Vec3s f_explicit = explicit_forces(v_in);
   const integrate::SolveReport r =
