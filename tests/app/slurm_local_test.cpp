@@ -35,9 +35,13 @@ const std::string kWaitGone =
 // Processes whose command line or environment names the cluster's folder: none may be left after stop
 // (zombies aside, which only PID 1 can reap).
 std::string leftovers(const std::string& dir) {
-  return run_shell("for p in /proc/[0-9]*; do [ \"$(cut -d' ' -f3 $p/stat 2>/dev/null)\" != Z ] || continue; "
-                   "{ tr '\\0' '\\n' < $p/cmdline; tr '\\0' '\\n' < $p/environ; } 2>/dev/null | grep -qF '" +
-                   dir + "' && echo \"${p#/proc/} $(tr '\\0' ' ' < $p/cmdline 2>/dev/null)\"; done; true")
+  // The checking shell names the folder too: it and its subshells (parent $$) are skipped.
+  return run_shell(
+             "for p in /proc/[0-9]*; do [ ${p#/proc/} != $$ ] || continue; "
+             "[ \"$(awk '/^PPid:/ {print $2}' $p/status 2>/dev/null)\" != $$ ] || continue; "
+             "[ \"$(cut -d' ' -f3 $p/stat 2>/dev/null)\" != Z ] || continue; "
+             "{ tr '\\0' '\\n' < $p/cmdline; tr '\\0' '\\n' < $p/environ; } 2>/dev/null | grep -qF '" +
+             dir + "' && echo \"${p#/proc/} $(tr '\\0' ' ' < $p/cmdline 2>/dev/null)\"; done; true")
       .output;
 }
 
@@ -60,7 +64,7 @@ TEST(SlurmLocal, ArrayCancelAndStop) {
   EXPECT_NE(again.output.find("already running"), std::string::npos) << again.output;
 
   // Four 2 s tasks on 2 CPUs: two run at once, seen by squeue, and all four finish.
-  auto array = bash(dir, kWaitGone + R"(
+  auto array = bash(dir, kWaitGone + R"sh(
     id=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --mem=100M --time=5 --partition=local \
                 --output="$T/a-%a.out" --wrap 'echo task $SLURM_ARRAY_TASK_ID; sleep 2')
     most=0
@@ -73,7 +77,7 @@ TEST(SlurmLocal, ArrayCancelAndStop) {
     echo "most running at once: $most"
     cat "$T"/a-*.out
     squeue -h -j "$id" -t all -o '%i %T'
-  )");
+  )sh");
   ASSERT_EQ(array.exit_code, 0) << array.output;
   EXPECT_NE(array.output.find("most running at once: 2"), std::string::npos) << array.output;
   for (const char* task : {"task 0", "task 1", "task 2", "task 3"})
@@ -81,7 +85,7 @@ TEST(SlurmLocal, ArrayCancelAndStop) {
   EXPECT_EQ(array.output.find("FAILED"), std::string::npos) << array.output;
 
   // A failed job's state and exit code stay in scontrol for MinJobAge; afterok on it can never run, afterany does.
-  auto failed = bash(dir, kWaitGone + R"(
+  auto failed = bash(dir, kWaitGone + R"sh(
     f=$(sbatch --parsable --output=/dev/null --wrap 'exit 3')
     ok=$(sbatch --parsable --output=/dev/null --dependency=afterok:$f --kill-on-invalid-dep=yes --wrap true)
     any=$(sbatch --parsable --output="$T/any.out" --dependency=afterany:$f --wrap 'echo collected')
@@ -89,7 +93,7 @@ TEST(SlurmLocal, ArrayCancelAndStop) {
     scontrol show job "$f" | grep -o 'JobState=[A-Z]*\|ExitCode=[0-9:]*' | tr '\n' ' '; echo
     scontrol show job "$ok" | grep -o 'JobState=[A-Z]* Reason=[A-Za-z]*'
     cat "$T/any.out"
-  )");
+  )sh");
   ASSERT_EQ(failed.exit_code, 0) << failed.output;
   EXPECT_NE(failed.output.find("JobState=FAILED ExitCode=3:0"), std::string::npos) << failed.output;
   EXPECT_NE(failed.output.find("JobState=CANCELLED Reason=DependencyNeverSatisfied"), std::string::npos)
@@ -97,22 +101,24 @@ TEST(SlurmLocal, ArrayCancelAndStop) {
   EXPECT_NE(failed.output.find("collected"), std::string::npos) << failed.output;
 
   // scancel of one running array task: SIGTERM reaches the job's script, the task ends CANCELLED, its sibling runs on.
-  auto cancel = bash(dir, kWaitGone + R"(
+  auto cancel = bash(dir, kWaitGone + R"sh(
     cat > "$T/task.sh" <<'EOF'
 #!/bin/bash
 trap 'echo "TERM in task $SLURM_ARRAY_TASK_ID" > "$T/term-$SLURM_ARRAY_TASK_ID"; exit 143' TERM
+touch "$T/started-$SLURM_ARRAY_TASK_ID"
 sleep 60 & wait $!
 EOF
     id=$(sbatch --parsable --array=0-1 --output=/dev/null --export=ALL,T="$T" "$T/task.sh")
+    # RUNNING in squeue comes before the script runs (a cancel then ends the task with 0:0): wait for the script.
     for ((i = 0; i < 200; i++)); do
-      [ "$(squeue -h -j "$id" -t RUNNING | wc -l)" -lt 2 ] || break; sleep 0.1
+      [ -e "$T/started-0" ] && [ -e "$T/started-1" ] && break; sleep 0.1
     done
     scancel "${id}_1"
     wait_gone "${id}_1" 15
     scontrol show job "${id}_1" | grep -o 'JobState=[A-Z]*\|ExitCode=[0-9:]*' | tr '\n' ' '; echo
     squeue -h -j "${id}_0" -o 'sibling %T'
     cat "$T/term-1"
-  )");
+  )sh");
   ASSERT_EQ(cancel.exit_code, 0) << cancel.output;
   EXPECT_NE(cancel.output.find("JobState=CANCELLED ExitCode=143:0"), std::string::npos) << cancel.output;
   EXPECT_NE(cancel.output.find("sibling RUNNING"), std::string::npos) << cancel.output;
