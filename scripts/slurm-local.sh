@@ -118,6 +118,7 @@ stop_all() {
     for ((i = 0; i < 50; i++)); do [ -e "/proc/$pid" ] || break; sleep 0.1; done
   done
   for name in "${daemons[@]}"; do rm -f "$dir/$name.pid"; done
+  rm -f "$dir/env.sh" # it would point at a stopped cluster
 }
 
 log_tails() {
