@@ -27,12 +27,71 @@ int main(int argc, char** argv) {
 
   weft::app::StudyArgs study;
   CLI::App* study_cmd = app.add_subcommand("study", "error against run time over a ladder of accuracy settings");
-  study_cmd->add_option("scene", study.scene, "scene JSON file")->required();
+  study_cmd->add_option("scene", study.scene, "scene JSON file (not with --collect)");
   study_cmd->add_option("-o,--output", study.output_dir, "study folder (default study/<scene stem>)");
   study_cmd->add_option("--jobs", study.jobs, "runs at a time (default 1)")->check(CLI::PositiveNumber);
   study_cmd->add_option("--levels", study.levels, "rungs before the reference (default 3)")->check(CLI::Range(1, 8));
   std::string study_frames;
   study_cmd->add_option("--frames", study_frames, "frames A:B to measure the errors over (default all)");
+  study_cmd->add_flag("--prepare", study.is_prepare,
+                      "write the run scenes and DIR/study.json only (for weft farm submit DIR/study.json)");
+  study_cmd->add_option("--collect", study.collect_dir,
+                        "collect a prepared study's finished runs in DIR: the table, study.csv and study.svg");
+
+  weft::app::WedgeArgs wedge;
+  CLI::App* wedge_cmd = app.add_subcommand("wedge", "write one scene per combination of values set in a scene");
+  wedge_cmd->add_option("scene", wedge.scene, "scene JSON file")->required();
+  wedge_cmd->add_option("--set", wedge.sets, "POINTER=V1,V2,...: a JSON pointer into the scene and its values")
+      ->required();
+  wedge_cmd->add_option("-o,--output", wedge.output_dir, "wedge folder (default wedge/<scene stem>)");
+
+  weft::app::FarmSubmitArgs regress;
+  regress.scheduler = "local";
+  regress.jobs = 1;
+  CLI::App* regress_cmd =
+      app.add_subcommand("regress", "run a regression suite's scenes and diff them against their golden caches");
+  regress_cmd->add_option("suite", regress.work, "suite JSON file")->required();
+  regress_cmd->add_option("-o,--output", regress.output_dir, "farm folder of the runs (default regress/<suite stem>)");
+  regress_cmd->add_option("--jobs", regress.jobs, "scenes at a time (default 1)")->check(CLI::PositiveNumber);
+
+  CLI::App* farm_cmd = app.add_subcommand("farm", "wedges, studies, suites and chunked shots on Slurm or locally");
+  farm_cmd->require_subcommand(1);
+  weft::app::FarmSubmitArgs submit;
+  CLI::App* submit_cmd = farm_cmd->add_subcommand("submit", "write DIR/farm.json and run it on a scheduler");
+  submit_cmd->add_option("work", submit.work, "wedge.json, study.json, a suite, or a scene with --chunks")->required();
+  submit_cmd->add_option("--scheduler", submit.scheduler, "slurm or local")->required();
+  submit_cmd->add_option("-o,--output", submit.output_dir,
+                         "farm folder (default: the manifest's folder; regress/<stem> or farm/<stem>)");
+  submit_cmd->add_option("--jobs", submit.jobs, "local: tasks at a time (default 1); slurm: array tasks at a time")
+      ->check(CLI::PositiveNumber);
+  submit_cmd->add_option("--chunks", submit.chunks, "farm a scene as this many frame chunks")
+      ->check(CLI::PositiveNumber);
+  submit_cmd->add_option("--partition", submit.partition, "sbatch --partition");
+  submit_cmd->add_option("--time", submit.time, "sbatch --time");
+  submit_cmd->add_option("--mem", submit.mem, "sbatch --mem");
+  weft::app::FarmDirArgs farm_dir;
+  CLI::App* status_cmd = farm_cmd->add_subcommand("status", "the state of every task of a farm folder");
+  status_cmd->add_option("dir", farm_dir.dir, "farm folder")->required();
+  CLI::App* resubmit_cmd = farm_cmd->add_subcommand("resubmit", "rerun the failed tasks of a farm folder");
+  resubmit_cmd->add_option("dir", farm_dir.dir, "farm folder")->required();
+  resubmit_cmd->add_flag("--failed", farm_dir.is_failed, "the failed tasks (and a shot's chunks after them)");
+  resubmit_cmd->add_option("--jobs", farm_dir.submit.jobs, "as for submit")->check(CLI::PositiveNumber);
+  resubmit_cmd->add_option("--partition", farm_dir.submit.partition, "sbatch --partition");
+  resubmit_cmd->add_option("--time", farm_dir.submit.time, "sbatch --time");
+  resubmit_cmd->add_option("--mem", farm_dir.submit.mem, "sbatch --mem");
+  CLI::App* wait_cmd = farm_cmd->add_subcommand("wait", "wait until every task of a farm folder has ended");
+  wait_cmd->add_option("dir", farm_dir.dir, "farm folder")->required();
+  wait_cmd->add_option("--timeout", farm_dir.timeout, "seconds (default 600); exit 124 when it runs out")
+      ->check(CLI::NonNegativeNumber);
+  CLI::App* task_cmd = farm_cmd->add_subcommand("task", "(internal) run one task of a farm folder");
+  task_cmd->add_option("dir", farm_dir.dir, "farm folder")->required();
+  task_cmd->add_option("id", farm_dir.id, "task id");
+  task_cmd->add_option("--index", farm_dir.index, "position in farm.json's tasks (a Slurm array index)")
+      ->check(CLI::NonNegativeNumber);
+  task_cmd->group("");
+  CLI::App* collect_cmd = farm_cmd->add_subcommand("collect", "(internal) write a farm folder's summary");
+  collect_cmd->add_option("dir", farm_dir.dir, "farm folder")->required();
+  collect_cmd->group("");
 
   std::string check_scene;
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print its plan");
@@ -78,7 +137,25 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
   if (*run_cmd) return weft::app::run_command(run);
   if (*check_cmd) return weft::app::check_command(check_scene);
+  if (*wedge_cmd) return weft::app::wedge_command(wedge);
+  if (*regress_cmd) return weft::app::regress_command(regress);
+  if (*farm_cmd) {
+    if (*submit_cmd) return weft::app::farm_submit_command(submit);
+    if (*status_cmd) return weft::app::farm_status_command(farm_dir);
+    if (*resubmit_cmd) return weft::app::farm_resubmit_command(farm_dir);
+    if (*wait_cmd) return weft::app::farm_wait_command(farm_dir);
+    if (*collect_cmd) return weft::app::farm_collect_command(farm_dir);
+    if (farm_dir.id.empty() == (farm_dir.index < 0)) {
+      std::cerr << "weft: error: farm task: give a task id or --index N\n";
+      return int(ExitCode::kBadInput);
+    }
+    return weft::app::farm_task_command(farm_dir);
+  }
   if (*study_cmd) {
+    if (study.scene.empty() == study.collect_dir.empty()) {
+      std::cerr << "weft: error: study: give a scene, or --collect DIR\n";
+      return int(ExitCode::kBadInput);
+    }
     if (!study_frames.empty()) {
       try {
         study.frames = weft::app::parse_frame_range(study_frames);

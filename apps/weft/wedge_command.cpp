@@ -1,0 +1,37 @@
+// `weft wedge SCENE --set POINTER=V1,V2 ... -o DIR`: one scene per combination and DIR/wedge.json
+// (lib/weft/farm/wedge.hpp).
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "errors.hpp"
+#include "weft/core/error.hpp"
+#include "weft/farm/wedge.hpp"
+
+namespace weft::app {
+
+int wedge_command(const WedgeArgs& args) {
+  return guarded(args.scene, [&] {
+    std::vector<farm::WedgeSet> sets;
+    for (const std::string& s : args.sets) sets.push_back(farm::parse_wedge_set(s));
+    std::ifstream file(args.scene, std::ios::binary);
+    if (!file || std::filesystem::is_directory(args.scene))
+      throw IoError(args.scene + ": cannot read scene: " + std::strerror(errno ? errno : EISDIR));
+    std::ostringstream text;
+    text << file.rdbuf();
+    const farm::Wedge wedge = farm::expand_wedge(args.scene, text.str(), sets);
+    const std::string dir =
+        args.output_dir.empty() ? "wedge/" + std::filesystem::path(args.scene).stem().string() : args.output_dir;
+    farm::write_wedge(wedge, dir);
+    for (const farm::WedgeVariant& v : wedge.variants) std::printf("  %s\n", v.name.c_str());
+    std::printf("wrote %zu variants and %s; run them with weft farm submit %s --scheduler local|slurm\n",
+                wedge.variants.size(), farm::wedge_manifest_path(dir).c_str(), farm::wedge_manifest_path(dir).c_str());
+    return 0;
+  });
+}
+
+}  // namespace weft::app

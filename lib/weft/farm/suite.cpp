@@ -1,0 +1,91 @@
+#include "weft/farm/suite.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "weft/core/error.hpp"
+#include "weft/farm/job.hpp"
+#include "weft/scene/document.hpp"
+#include "weft/scene/json_reader.hpp"
+
+namespace weft::farm {
+namespace {
+
+namespace fs = std::filesystem;
+using scene::detail::Document;
+using scene::detail::ObjectReader;
+using scene::detail::Range;
+
+std::string resolve(const std::string& base_dir, const std::string& path) {
+  const fs::path p(path);
+  return (p.is_absolute() ? p : fs::path(base_dir) / p).lexically_normal().string();
+}
+
+}  // namespace
+
+Suite parse_suite(const std::string& text, const std::string& path, const std::string& base_dir) {
+  const Document doc(text, path, base_dir);
+  ObjectReader root(doc, doc.root(), "", {"tol_abs", "tol_rel", "scenes"});
+  const double tol_abs = root.number_or("tol_abs", 0.0, Range::at_least(0.0));
+  const double tol_rel = root.number_or("tol_rel", 0.0, Range::at_least(0.0));
+  const nlohmann::json& scenes = scene::detail::read_array(doc, root.require("scenes"), "/scenes", "suite scenes");
+  if (scenes.empty()) doc.fail("/scenes", "expected at least one scene");
+  Suite suite;
+  suite.path = path;
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    const std::string pointer = "/scenes/" + std::to_string(k);
+    ObjectReader r(doc, scenes[k], pointer, {"name", "scene", "golden", "tol_abs", "tol_rel", "frames"});
+    SuiteEntry e;
+    e.pointer = pointer;
+    const std::string written = r.string("scene");
+    e.scene = resolve(base_dir, written);
+    e.golden = resolve(base_dir, r.string("golden"));
+    e.name = r.string_or("name", fs::path(written).stem().string());
+    if (sanitize_id(e.name) != e.name || e.name == kCollectId)
+      doc.fail(r.pointer_of("name"),
+               "expected a name of letters, digits, '.', '_' and '-' (not 'collect'), got '" + e.name + "'");
+    for (const SuiteEntry& other : suite.entries)
+      if (other.name == e.name)
+        doc.fail(
+            r.has("name") ? r.pointer_of("name") : r.pointer_of("scene"),
+            "the name '" + e.name + "' is already used by " + other.pointer + "; give each scene its own \"name\"");
+    e.tol_abs = r.number_or("tol_abs", tol_abs, Range::at_least(0.0));
+    e.tol_rel = r.number_or("tol_rel", tol_rel, Range::at_least(0.0));
+    if (const nlohmann::json* frames = r.find("frames")) {
+      const std::vector<int> f =
+          scene::detail::read_integers(doc, *frames, r.pointer_of("frames"), 2, Range::at_least(0.0));
+      if (f[0] > f[1]) doc.fail(r.pointer_of("frames"), "expected [first, last] with first <= last");
+      e.frames = cache::FrameRange{f[0], f[1]};
+    }
+    r.finish();
+    suite.entries.push_back(e);
+  }
+  root.finish();
+  return suite;
+}
+
+Suite read_suite(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw IoError(path + ": cannot read suite: is a directory");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw IoError(path + ": cannot read suite: " + std::strerror(errno));
+  std::ostringstream text;
+  text << file.rdbuf();
+  std::string base_dir = fs::path(path).parent_path().string();
+  if (base_dir.empty()) base_dir = ".";
+  return parse_suite(text.str(), path, base_dir);
+}
+
+void check_golden_caches(const Suite& suite) {
+  for (const SuiteEntry& e : suite.entries) {
+    std::error_code ec;
+    if (!fs::is_regular_file(e.golden, ec))
+      throw IoError(suite.path + ": " + e.pointer + " (" + e.name + "): golden cache '" + e.golden +
+                    "' does not exist");
+  }
+}
+
+}  // namespace weft::farm
