@@ -21,7 +21,7 @@ using scene::detail::Range;
 
 std::string resolve(const std::string& base_dir, const std::string& path) {
   const fs::path p(path);
-  return (p.is_absolute() ? p : fs::path(base_dir) / p).lexically_normal().string();
+  return (p.is_absolute() ? p : fs::absolute(base_dir) / p).lexically_normal().string();
 }
 
 }  // namespace

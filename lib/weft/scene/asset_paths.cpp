@@ -6,7 +6,7 @@ namespace weft::scene {
 
 void make_asset_paths_absolute(nlohmann::ordered_json& scene, const std::string& base_dir) {
   namespace fs = std::filesystem;
-  const fs::path base = fs::absolute(fs::path(base_dir));
+  const fs::path base = fs::absolute(base_dir.empty() ? fs::path(".") : fs::path(base_dir));
   const auto absolute = [&](nlohmann::ordered_json& mesh) {
     for (const char* key : {"file", "pattern"})
       if (mesh.is_object() && mesh.contains(key) && mesh[key].is_string() &&
