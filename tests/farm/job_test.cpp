@@ -58,9 +58,9 @@ TEST(FarmSlurm, AWedgeIsOneArrayThenACollectJobAfterIt) {
   options.time = "10:00";
   const SlurmRecord r = submit_to_slurm(job, {"v0", "v1", "v2", "v3"}, options, std::ref(fake));
   ASSERT_EQ(fake.calls.size(), 2u);
-  EXPECT_EQ(fake.calls[0], (std::vector<std::string>{"sbatch", "--parsable", "--job-name=weft-wedge", "--chdir=/f",
-                                                     "--partition=p", "--time=10:00", "--array=0-3%2",
-                                                     "/f/slurm/array.sh"}));
+  EXPECT_EQ(fake.calls[0],
+            (std::vector<std::string>{"sbatch", "--parsable", "--job-name=weft-wedge", "--chdir=/f", "--partition=p",
+                                      "--time=10:00", "--array=0-3%2", "/f/slurm/array.sh"}));
   EXPECT_EQ(fake.calls[1].back(), "collect");
   EXPECT_NE(std::find(fake.calls[1].begin(), fake.calls[1].end(), "--dependency=afterany:100"), fake.calls[1].end());
   EXPECT_EQ(r.jobs.at("v2"), "100_2");

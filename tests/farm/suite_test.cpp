@@ -1,9 +1,10 @@
 // Regression suites: paths, defaults and per-scene tolerances, and located errors for bad content.
+#include "weft/farm/suite.hpp"
+
 #include <gtest/gtest.h>
 
 #include "../support/files_and_tolerances.hpp"
 #include "weft/core/error.hpp"
-#include "weft/farm/suite.hpp"
 
 namespace {
 

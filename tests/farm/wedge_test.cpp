@@ -1,5 +1,7 @@
 // Wedge expansion: the cartesian product, variant names and manifest, typed values, and the errors of a bad pointer
 // or value, with no manifest left behind.
+#include "weft/farm/wedge.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +10,6 @@
 
 #include "../support/files_and_tolerances.hpp"
 #include "weft/core/error.hpp"
-#include "weft/farm/wedge.hpp"
 #include "weft/scene/load.hpp"
 
 namespace {
@@ -34,9 +35,9 @@ std::string input_error(F f) {
 }
 
 TEST(Wedge, IsTheCartesianProductWithTheLastSetFastest) {
-  const auto w = expand_wedge("x.json", kScene,
-                              {parse_wedge_set("/cloths/0/material/bending_stiffness=1e-6,1e-5,1e-4"),
-                               parse_wedge_set("/frames/end=4, 6")});
+  const auto w = expand_wedge(
+      "x.json", kScene,
+      {parse_wedge_set("/cloths/0/material/bending_stiffness=1e-6,1e-5,1e-4"), parse_wedge_set("/frames/end=4, 6")});
   ASSERT_EQ(w.variants.size(), 6u);
   EXPECT_EQ(w.variants[0].name, "v0_bending_stiffness-1e-6_end-4");
   EXPECT_EQ(w.variants[1].name, "v1_bending_stiffness-1e-6_end-6");
