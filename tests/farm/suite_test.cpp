@@ -19,7 +19,7 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-TEST(Suite, ReadsEntriesWithDefaultsAndOverrides) {
+TEST(RegressionSuite, ReadsEntriesWithDefaultsAndOverrides) {
   const auto s = parse_suite(R"({"tol_abs": 1e-9, "scenes": [
       {"scene": "scenes/drape.json", "golden": "golden/drape.h5"},
       {"name": "pile", "scene": "/abs/pile.json", "golden": "g.h5", "tol_rel": 1e-6, "frames": [1, 12]}]})",
@@ -37,7 +37,7 @@ TEST(Suite, ReadsEntriesWithDefaultsAndOverrides) {
   EXPECT_EQ(s.entries[1].frames->last, 12);
 }
 
-TEST(Suite, BadContentIsALocatedError) {
+TEST(RegressionSuite, BadContentIsALocatedError) {
   EXPECT_EQ(error_of(R"({"scenes": [{"scene": "a.json", "golden": "a.h5", "tol": 1}]})"),
             "suite.json:1:51: /scenes/0/tol: unknown key; expected one of 'name', 'scene', 'golden', 'tol_abs', "
             "'tol_rel' or 'frames'");
@@ -52,7 +52,7 @@ TEST(Suite, BadContentIsALocatedError) {
   EXPECT_EQ(error_of(R"({"scene": []})"), "suite.json:1:2: /scene: unknown key; did you mean 'scenes'?");
 }
 
-TEST(Suite, AMissingGoldenCacheNamesTheEntryAndPath) {
+TEST(RegressionSuite, AMissingGoldenCacheNamesTheEntryAndPath) {
   const auto s = parse_suite(R"({"scenes": [{"name": "drape", "scene": "a.json", "golden": "missing.h5"}]})",
                              "suite.json", "/nowhere");
   try {
