@@ -145,8 +145,8 @@ TEST(FarmCli, AStudyPreparedFarmedAndCollectedEqualsWeftStudy) {
   EXPECT_FALSE(fs::exists(dir / "farmed" / "study.csv"));
   r = run_weft("farm submit " + (dir / "farmed" / "study.json").string() + " --scheduler local --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  // The same errors per run (the columns after wall time and substeps, up to the Pareto flag, which depends on
-  // the wall times).
+  // The same errors per run: the columns after wall time and substeps, but for the Pareto flag (column 14), which
+  // depends on the wall times.
   const auto errors = [](const std::string& csv) {
     std::string out;
     std::istringstream lines(csv);
@@ -155,7 +155,8 @@ TEST(FarmCli, AStudyPreparedFarmedAndCollectedEqualsWeftStudy) {
       std::stringstream s(line);
       for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
       out += cells[0] + "," + cells[5];
-      for (std::size_t k = 8; k + 1 < cells.size(); ++k) out += "," + cells[k];
+      for (std::size_t k = 8; k < cells.size(); ++k)
+        if (k != 14) out += "," + cells[k];
       out += "\n";
     }
     return out;
