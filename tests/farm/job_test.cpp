@@ -121,6 +121,22 @@ TEST(FarmStatus, ARunningTaskWhoseProcessOrJobIsGoneIsReportedFailed) {
   EXPECT_EQ(reported_status(s, "7_2", live).state, State::kDone);
 }
 
+TEST(FarmStatus, ATaskQueuedForALocalSchedulerThatIsGoneNeverRan) {
+  TaskStatus s;
+  s.id = "t";
+  s.host = "here";
+  s.pid = 4242;  // the local scheduler's
+  Liveness live;
+  live.host = "here";
+  live.is_pid_alive = [](long) { return true; };
+  EXPECT_EQ(reported_status(s, "", live).state, State::kQueued);
+  live.is_pid_alive = [](long) { return false; };
+  const TaskStatus gone = reported_status(s, "", live);
+  EXPECT_EQ(gone.state, State::kFailed);
+  EXPECT_NE(gone.reason.find("never ran: the local scheduler (process 4242 on here) is gone"), std::string::npos)
+      << gone.reason;
+}
+
 TEST(FarmStatus, RoundTripsThroughStatusJson) {
   const std::string dir = weft::test_support::fresh_temp_dir("weft_farm_tests");
   TaskStatus s;

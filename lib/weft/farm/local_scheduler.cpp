@@ -1,6 +1,7 @@
 #include "weft/farm/local_scheduler.hpp"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -42,12 +43,17 @@ bool run_local(const Job& job, const std::vector<std::string>& ids, const LocalO
     const std::optional<TaskStatus> s = read_status(job.dir, id);
     return s ? s->state : State::kFailed;
   };
-  for (const Task* t : pending) {
+  // Queued for this process: if it dies before starting a task, `farm status` reports that task as never run.
+  const auto queue = [&](const std::string& id) {
     TaskStatus queued;
-    queued.id = t->id;
-    queued.log = log_path(job.dir, t->id);
+    queued.id = id;
+    queued.log = log_path(job.dir, id);
+    queued.host = host_name();
+    queued.pid = long(getpid());
     write_status(job.dir, queued);
-  }
+  };
+  for (const Task* t : pending) queue(t->id);
+  queue(job.collect.id);
   const auto start = [&](const Task& t) {
     return spawn_logged({job.weft, "farm", "task", job.dir, t.id}, log_path(job.dir, t.id), job.dir);
   };
@@ -99,10 +105,7 @@ bool run_local(const Job& job, const std::vector<std::string>& ids, const LocalO
     finish(t, exit_code_of(status));
   }
   // The collect step, after everything else, whatever its outcome.
-  TaskStatus queued;
-  queued.id = job.collect.id;
-  queued.log = log_path(job.dir, job.collect.id);
-  write_status(job.dir, queued);
+  queue(job.collect.id);
   const pid_t pid = start(job.collect);
   finish(job.collect, wait_exit_code(pid));
   return is_all_done;

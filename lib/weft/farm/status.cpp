@@ -88,10 +88,12 @@ TaskStatus reported_status(const TaskStatus& recorded, const std::string& job_id
     }
     return s;
   }
-  if (s.state == State::kRunning && job.empty() && s.pid > 0 && s.host == live.host && live.is_pid_alive &&
-      !live.is_pid_alive(s.pid)) {
+  // Locally a running task names its own process, a queued one the scheduler that is to start it.
+  if (job.empty() && s.pid > 0 && s.host == live.host && live.is_pid_alive && !live.is_pid_alive(s.pid)) {
+    s.reason = s.state == State::kRunning
+                   ? "killed: its process " + std::to_string(s.pid) + " on " + s.host + " is gone"
+                   : "never ran: the local scheduler (process " + std::to_string(s.pid) + " on " + s.host + ") is gone";
     s.state = State::kFailed;
-    s.reason = "killed: its process " + std::to_string(s.pid) + " on " + s.host + " is gone";
   }
   return s;
 }

@@ -26,7 +26,7 @@ struct TaskStatus {
   std::string ended;          ///< likewise
   double wall_seconds = 0.0;  ///< from start to end
   std::string host;           ///< where it runs or ran
-  long pid = 0;               ///< of the `weft farm task` process
+  long pid = 0;               ///< of the `weft farm task` process; while queued locally, of the scheduler
   std::string slurm_job;      ///< "<array job>_<index>" or "<job>" under Slurm, else empty
   std::string log;            ///< DIR/tasks/<id>/log.txt
 };
@@ -51,7 +51,8 @@ struct Liveness {
 };
 
 /// The status as reported: `recorded`, except that a task queued or running under a Slurm job that Slurm no
-/// longer lists, or running in a process of this host that no longer exists, is failed ("killed ..."). `job_id` is
+/// longer lists, running in a process of this host that no longer exists, or queued for a local scheduler of this
+/// host that no longer exists, is failed ("killed ...", "never ran ..."). `job_id` is
 /// the Slurm job the task was submitted as (from slurm.json), used when the status names none.
 TaskStatus reported_status(const TaskStatus& recorded, const std::string& job_id, const Liveness& live);
 
