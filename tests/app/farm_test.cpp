@@ -120,6 +120,8 @@ TEST(FarmCli, RegressPassesOnItsGoldenCacheAndFailsOnAnother) {
   EXPECT_NE(csv.find("stiff,failed,1,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("loose,done,0,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",FAIL,"), std::string::npos) << csv;
+  // An identical rerun deviates by nothing, and the summary shows the suite's tolerance it was held to.
+  EXPECT_NE(csv.find(",pass,0.000e+00,1.000e-06,0,"), std::string::npos) << csv;
 }
 
 TEST(FarmCli, RegressWithAMissingGoldenCacheRunsNothing) {

@@ -100,10 +100,10 @@ Summary summarize(const Job& job, const std::vector<TaskStatus>& statuses) {
           options.frames = cache::FrameRange{task.info["frames"][0].get<int>(), task.info["frames"][1].get<int>()};
         const cache::CacheDiff d =
             cache::diff_caches(task.info.value("golden", ""), task.output + "/cache.h5", options);
-        double worst = 0.0, room = 0.0;
-        for (const cache::FrameDiff& f : d.frames)
-          if (!(f.max_deviation <= worst)) worst = f.max_deviation, room = f.allowed;
-        if (d.worst < 0 && !d.frames.empty()) room = d.frames.front().allowed;
+        // The worst frame's deviation and what that frame allowed (the first frame's when none deviates).
+        const int k = d.worst >= 0 ? d.worst : 0;
+        const double worst = d.worst >= 0 ? d.frames[k].max_deviation : 0.0;
+        const double room = d.frames.empty() ? 0.0 : d.frames[k].allowed;
         max = format("%.3e", worst);
         allowed = format("%.3e", room);
         over = std::to_string(d.over_count);
