@@ -203,6 +203,9 @@ int submit(const FarmSubmitArgs& args, bool is_suite_only) {
   job.scheduler = args.scheduler;
   std::vector<std::string> ids;
   for (const farm::Task& t : job.tasks) ids.push_back(t.id);
+  std::error_code ec;
+  const bool had_dir = fs::exists(job.dir, ec), had_tasks = fs::exists(job.dir + "/tasks", ec),
+             had_slurm = fs::exists(job.dir + "/slurm", ec);
   farm::write_job(job);
   if (args.scheduler == "local") return run_here(job, ids, args.jobs) ? 0 : int(ExitCode::kSimulationFailed);
   std::vector<std::string> all = ids;
@@ -211,10 +214,19 @@ int submit(const FarmSubmitArgs& args, bool is_suite_only) {
   try {
     submit_slurm(job, ids, args);
   } catch (const IoError&) {
-    // Nothing was submitted for good: leave no job description that claims otherwise.
-    std::error_code ec;
+    // Nothing was submitted for good: leave no job description, status or batch script that claims otherwise, and
+    // no folder this submit made.
+    if (!had_dir) {
+      fs::remove_all(job.dir, ec);
+      throw;
+    }
     fs::remove(farm::job_path(job.dir), ec);
-    for (const std::string& id : all) fs::remove(farm::status_path(job.dir, id), ec);
+    for (const std::string& id : all) {
+      fs::remove(farm::status_path(job.dir, id), ec);
+      fs::remove(fs::path(farm::status_path(job.dir, id)).parent_path(), ec);  // only when empty
+    }
+    if (!had_tasks) fs::remove(job.dir + "/tasks", ec);
+    if (!had_slurm) fs::remove_all(job.dir + "/slurm", ec);
     throw;
   }
   return 0;

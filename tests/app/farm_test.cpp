@@ -200,14 +200,23 @@ TEST(FarmCli, AnSbatchErrorIsExit3WithItsMessageAndLeavesNoJob) {
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("sbatch failed (exit 1): sbatch: error: invalid partition specified: gpu"), std::string::npos)
       << r.output;
-  EXPECT_FALSE(fs::exists(dir / "f" / "farm.json"));
+  EXPECT_FALSE(fs::exists(dir / "f"));  // the folder this submit made, with its statuses and batch scripts
   // No sbatch at all.
   r = run_shell("PATH=/nonexistent " + std::string(WEFT_BINARY) + " farm submit " + scene.string() +
                 " --chunks 2 --scheduler slurm -o " + (dir / "g").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("cannot run 'sbatch': No such file or directory (not found in PATH)"), std::string::npos)
       << r.output;
-  EXPECT_FALSE(fs::exists(dir / "g" / "farm.json"));
+  EXPECT_FALSE(fs::exists(dir / "g"));
+  // Into a folder that was there: only what the submit wrote goes.
+  fs::create_directories(dir / "h");
+  write(dir / "h" / "notes.txt", "kept");
+  r = run_shell("PATH=" + (dir / "bin").string() + ":$PATH " + WEFT_BINARY + " farm submit " + scene.string() +
+                " --chunks 2 --scheduler slurm -o " + (dir / "h").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(dir / "h")) left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"notes.txt"});
 }
 
 }  // namespace
