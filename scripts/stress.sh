@@ -49,7 +49,7 @@ else
   trap 'rm -rf "$out"' EXIT
 fi
 
-printf "%-13s %-8s %4s %7s %4s %10s %6s %5s %7s %9s %8s %9s %8s  %s\n" case status exit frames nan max_strain penetr \
+printf "%-20s %-8s %4s %7s %4s %10s %6s %5s %7s %9s %8s %9s %8s  %s\n" case status exit frames nan max_strain penetr \
   selfx through substeps wall_s max_v_m/s escape_m verdict
 failures=0
 for scene in "${scenes[@]}"; do
@@ -192,7 +192,7 @@ def fmt(v, spec):
 verdict = "ok" if not problems else "FAIL: " + "; ".join(problems)
 if not problems and code in (1, 4):
     verdict = "ok (" + stderr.splitlines()[-1][:140] + ")"
-print("%-13s %-8s %4d %7s %4s %10s %6s %5s %7d %9d %8.1f %9s %8s  %s" % (
+print("%-20s %-8s %4d %7s %4s %10s %6s %5s %7d %9d %8.1f %9s %8s  %s" % (
     name, status, code, "%d/%d" % (len(frames), expected), "yes" if has_nan else "no", fmt(strain, "%.4f"),
     fmt(penetr, "%d"), fmt(selfx, "%d"), through, substeps, wall, "%.3g" % max_v, "%.3g" % escape, verdict))
 sys.exit(1 if problems else 0)

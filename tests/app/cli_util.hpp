@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "../support/files_and_tolerances.hpp"
@@ -48,5 +49,19 @@ inline fs::path write(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
   return path;
 }
+
+// The whole text of a file (empty when it cannot be read).
+inline std::string read(const fs::path& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// An 8 x 8 sheet falling on a ball for 8 frames: well under a second per run (the farm tests' work).
+inline const std::string kSmallDrape = R"({"frames": {"end": 8},
+  "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [1, 1], "resolution": [8, 8]}},
+              "transform": {"translate": [0, 0.6, 0]}, "material": {"preset": "cotton", "bending_stiffness": 1e-6}}],
+  "obstacles": [{"name": "ball", "shape": {"sphere": {"radius": 0.25}}, "transform": {"translate": [0, 0.25, 0]}}]})";
 
 }  // namespace weft::app::test

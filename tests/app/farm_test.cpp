@@ -13,23 +13,12 @@
 namespace {
 
 namespace fs = std::filesystem;
+using weft::app::test::kSmallDrape;
+using weft::app::test::read;
 using weft::app::test::run_shell;
 using weft::app::test::run_weft;
 using weft::app::test::temp_dir;
 using weft::app::test::write;
-
-// An 8 x 8 sheet falling on a ball for 8 frames: well under a second per run.
-const std::string kScene = R"({"frames": {"end": 8},
-  "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [1, 1], "resolution": [8, 8]}},
-              "transform": {"translate": [0, 0.6, 0]}, "material": {"preset": "cotton", "bending_stiffness": 1e-6}}],
-  "obstacles": [{"name": "ball", "shape": {"sphere": {"radius": 0.25}}, "transform": {"translate": [0, 0.25, 0]}}]})";
-
-std::string read(const fs::path& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 int count_of(const std::string& text, const std::string& word) {
   int n = 0;
@@ -39,7 +28,7 @@ int count_of(const std::string& text, const std::string& word) {
 
 TEST(FarmCli, ALocalWedgeOfFourVariantsEndsWithEveryTaskDone) {
   const fs::path dir = temp_dir();
-  const fs::path scene = write(dir / "s.json", kScene);
+  const fs::path scene = write(dir / "s.json", kSmallDrape);
   auto r = run_weft("wedge " + scene.string() + " --set /cloths/0/material/bending_stiffness=1e-6,1e-5 --set " +
                     "/frames/end=6,8 -o " + (dir / "w").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -58,7 +47,7 @@ TEST(FarmCli, ALocalWedgeOfFourVariantsEndsWithEveryTaskDone) {
 
 TEST(FarmCli, AShotInTwoChunksEqualsOneRunBitForBit) {
   const fs::path dir = temp_dir();
-  const fs::path scene = write(dir / "s.json", kScene);
+  const fs::path scene = write(dir / "s.json", kSmallDrape);
   auto r = run_weft("farm submit " + scene.string() + " --chunks 2 --scheduler local -o " + (dir / "f").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("frames 1:8, complete"), std::string::npos) << r.output;
@@ -71,7 +60,7 @@ TEST(FarmCli, AShotInTwoChunksEqualsOneRunBitForBit) {
 
 TEST(FarmCli, AKilledTaskIsReportedWithItsLogTailAndResubmitCompletesIt) {
   const fs::path dir = temp_dir();
-  const fs::path scene = write(dir / "s.json", kScene);
+  const fs::path scene = write(dir / "s.json", kSmallDrape);
   auto r = run_weft("wedge " + scene.string() + " --set /frames/end=4,8 -o " + (dir / "w").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // The 8-frame run kills itself with SIGKILL while writing frame 6 (run_command's crash-test hook).
@@ -98,8 +87,8 @@ TEST(FarmCli, AKilledTaskIsReportedWithItsLogTailAndResubmitCompletesIt) {
 
 TEST(FarmCli, RegressPassesOnItsGoldenCacheAndFailsOnAnother) {
   const fs::path dir = temp_dir();
-  const fs::path scene = write(dir / "s.json", kScene);
-  std::string stiff = kScene;
+  const fs::path scene = write(dir / "s.json", kSmallDrape);
+  std::string stiff = kSmallDrape;
   stiff.replace(stiff.find("1e-6"), 4, "1e-4");
   write(dir / "stiff.json", stiff);
   auto r = run_weft("run " + scene.string() + " -o " + (dir / "golden").string() + " --quiet");
@@ -126,7 +115,7 @@ TEST(FarmCli, RegressPassesOnItsGoldenCacheAndFailsOnAnother) {
 
 TEST(FarmCli, RegressWithAMissingGoldenCacheRunsNothing) {
   const fs::path dir = temp_dir();
-  write(dir / "s.json", kScene);
+  write(dir / "s.json", kSmallDrape);
   const fs::path suite = write(dir / "suite.json", R"({"scenes": [{"scene": "s.json", "golden": "none.h5"}]})");
   const auto r = run_weft("regress " + suite.string() + " -o " + (dir / "r").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
@@ -139,7 +128,7 @@ TEST(FarmCli, RegressWithAMissingGoldenCacheRunsNothing) {
 
 TEST(FarmCli, AStudyPreparedFarmedAndCollectedEqualsWeftStudy) {
   const fs::path dir = temp_dir();
-  const fs::path scene = write(dir / "s.json", kScene);
+  const fs::path scene = write(dir / "s.json", kSmallDrape);
   auto r = run_weft("study " + scene.string() + " -o " + (dir / "direct").string() + " --levels 1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run_weft("study " + scene.string() + " -o " + (dir / "farmed").string() + " --levels 1 --prepare");
@@ -171,7 +160,7 @@ TEST(FarmCli, AStudyPreparedFarmedAndCollectedEqualsWeftStudy) {
 
 TEST(FarmCli, BadWedgeInputLeavesNoManifest) {
   const fs::path dir = temp_dir();
-  const fs::path scene = write(dir / "s.json", kScene);
+  const fs::path scene = write(dir / "s.json", kSmallDrape);
   auto r = run_weft("wedge " + scene.string() + " --set /cloths/0/material/bending_stifness=1e-6 -o " +
                     (dir / "w").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -191,7 +180,7 @@ TEST(FarmCli, BadWedgeInputLeavesNoManifest) {
 
 TEST(FarmCli, AnSbatchErrorIsExit3WithItsMessageAndLeavesNoJob) {
   const fs::path dir = temp_dir();
-  const fs::path scene = write(dir / "s.json", kScene);
+  const fs::path scene = write(dir / "s.json", kSmallDrape);
   fs::create_directories(dir / "bin");
   write(dir / "bin" / "sbatch", "#!/bin/sh\necho 'sbatch: error: invalid partition specified: gpu' >&2\nexit 1\n");
   fs::permissions(dir / "bin" / "sbatch", fs::perms::owner_all);

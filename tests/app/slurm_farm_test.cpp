@@ -17,21 +17,11 @@
 namespace {
 
 namespace fs = std::filesystem;
+using weft::app::test::kSmallDrape;
+using weft::app::test::read;
 using weft::app::test::run_shell;
 using weft::app::test::run_weft;
 using weft::app::test::write;
-
-const std::string kScene = R"({"frames": {"end": 8},
-  "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [1, 1], "resolution": [8, 8]}},
-              "transform": {"translate": [0, 0.6, 0]}, "material": {"preset": "cotton", "bending_stiffness": 1e-6}}],
-  "obstacles": [{"name": "ball", "shape": {"sphere": {"radius": 0.25}}, "transform": {"translate": [0, 0.25, 0]}}]})";
-
-std::string read(const fs::path& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 class SlurmFarm : public ::testing::Test {
  protected:
@@ -71,7 +61,7 @@ class SlurmFarm : public ::testing::Test {
 };
 
 TEST_F(SlurmFarm, AWedgeArrayAndAChunkedShotFinishAndTheShotEqualsOneRun) {
-  const fs::path scene = write(dir_ / "s.json", kScene);
+  const fs::path scene = write(dir_ / "s.json", kSmallDrape);
   auto r = run_weft("wedge " + scene.string() + " --set /cloths/0/material/bending_stiffness=1e-6,1e-5 --set " +
                     "/frames/end=6,8 -o " + (dir_ / "w").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -105,7 +95,7 @@ TEST_F(SlurmFarm, AWedgeArrayAndAChunkedShotFinishAndTheShotEqualsOneRun) {
 }
 
 TEST_F(SlurmFarm, AScancelledTaskIsFailedAndResubmitCompletesIt) {
-  const fs::path scene = write(dir_ / "s.json", kScene);
+  const fs::path scene = write(dir_ / "s.json", kSmallDrape);
   // The second variant runs 400 frames (a few seconds): long enough to be cancelled while it runs.
   auto r = run_weft("wedge " + scene.string() + " --set /frames/end=6,400 -o " + (dir_ / "w").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;

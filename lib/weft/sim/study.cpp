@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <utility>
 
 namespace weft::sim {
 namespace {
@@ -144,26 +145,36 @@ std::string study_svg(const std::vector<StudyResult>& results, const std::string
     for (const StudyResult* r : front) s << px(r->wall_seconds) << "," << py(100.0 * r->max_relative) << " ";
     s << "\"/>\n";
   }
-  for (const StudyResult* r : points) {
-    const double x = px(r->wall_seconds), y = py(100.0 * r->max_relative);
-    s << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"5\" fill=\"" << (r->is_pareto ? "#c33" : "#36c")
-      << "\"/>\n<text x=\"" << x + 8 << "\" y=\"" << y - 6 << "\">" << r->run.name << "</text>\n";
-  }
-  // The predictable window's errors, joined in order of time: what the settings themselves cost.
+  // The predictable window's errors: what the settings themselves cost. Labelled there when drawn, since the
+  // whole-shot points then crowd at the chaos floor.
   std::vector<const StudyResult*> window;
   for (const StudyResult* r : points)
     if (has_window && r->max_relative_predictable > 0.0 && std::isfinite(r->max_relative_predictable))
       window.push_back(r);
-  std::sort(window.begin(), window.end(), [](auto* a, auto* b) { return a->wall_seconds < b->wall_seconds; });
-  if (window.size() > 1) {
-    s << "<polyline fill=\"none\" stroke=\"#36c\" stroke-dasharray=\"4 3\" points=\"";
-    for (const StudyResult* r : window)
-      s << px(r->wall_seconds) << "," << py(100.0 * r->max_relative_predictable) << " ";
-    s << "\"/>\n";
+  for (const StudyResult* r : points) {
+    const double x = px(r->wall_seconds), y = py(100.0 * r->max_relative);
+    s << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"5\" fill=\"" << (r->is_pareto ? "#c33" : "#36c")
+      << "\"/>\n";
+    if (window.empty()) s << "<text x=\"" << x + 8 << "\" y=\"" << y - 6 << "\">" << r->run.name << "</text>\n";
   }
-  for (const StudyResult* r : window)
-    s << "<circle cx=\"" << px(r->wall_seconds) << "\" cy=\"" << py(100.0 * r->max_relative_predictable)
-      << "\" r=\"5\" fill=\"white\" stroke=\"#36c\" stroke-width=\"2\"/>\n";
+  // Each integrator's rungs joined in order of time.
+  std::sort(window.begin(), window.end(), [](auto* a, auto* b) {
+    return std::make_pair(a->run.integrator, a->wall_seconds) < std::make_pair(b->run.integrator, b->wall_seconds);
+  });
+  for (size_t k = 0; k < window.size();) {
+    size_t end = k;
+    while (end < window.size() && window[end]->run.integrator == window[k]->run.integrator) ++end;
+    s << "<polyline fill=\"none\" stroke=\"#36c\" stroke-dasharray=\"4 3\" points=\"";
+    for (size_t j = k; j < end; ++j)
+      s << px(window[j]->wall_seconds) << "," << py(100.0 * window[j]->max_relative_predictable) << " ";
+    s << "\"/>\n";
+    k = end;
+  }
+  for (const StudyResult* r : window) {
+    const double x = px(r->wall_seconds), y = py(100.0 * r->max_relative_predictable);
+    s << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"5\" fill=\"white\" stroke=\"#36c\" stroke-width=\"2\"/>\n"
+      << "<text x=\"" << x + 8 << "\" y=\"" << y - 6 << "\">" << r->run.name << "</text>\n";
+  }
   if (!window.empty())
     s << "<text x=\"" << width - right + 10 << "\" y=\"" << top + 28 << "\" fill=\"#36c\">hollow: frames to " << horizon
       << "</text>\n<text x=\"" << width - right + 10 << "\" y=\"" << top + 44
