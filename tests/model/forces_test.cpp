@@ -244,6 +244,11 @@ TEST(DampingMatrix, HingeTermsAreTheBendingStiffnessAtRest) {
     const Vec3 numeric = -(fp[i] - fm[i]) / (2 * e);
     EXPECT_LT((kv[i] - numeric).norm(), 1e-6 * scale) << "vertex " << i;
   }
+  // The wing tips are neighbours: a colour's vertices may be relaxed together only if no hinge joins two of them.
+  std::vector<int> color(s.vertex_count, -1);
+  for (size_t c = 0; c < d.colors().size(); ++c)
+    for (int i : d.colors()[c]) color[i] = int(c);
+  for (const Hinge& h : s.hinges) EXPECT_NE(color[h.v[0]], color[h.v[1]]) << "hinge " << h.v[0] << "-" << h.v[1];
   // Without implicit bending the same call holds no hinge term.
   InternalForces plain(s);
   plain.elastic(s.rest, f);

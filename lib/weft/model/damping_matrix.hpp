@@ -1,9 +1,10 @@
 #pragma once
-// The membrane damping matrix D, assembled in 3x3 blocks: one per vertex (its diagonal block) and one per
-// edge (a, b) holding D_ab, with D_ba = D_ab^T implied. The conjugate gradient iterations of the implicit
+// The membrane damping matrix D (for backward Euler also the hinges' terms), assembled in 3x3 blocks: one per
+// vertex (its diagonal block) and one per link (a, b) holding D_ab, with D_ba = D_ab^T implied; the links are the
+// edges, and with hinges also each hinge's wing-tip pair. The conjugate gradient iterations of the implicit
 // damping solve then stream about 1 MB for a 64 x 64 sheet instead of revisiting every triangle. Rows are
 // summed in a fixed order: results do not depend on the number of threads. Vertices are coloured so that no
-// two of a colour share an edge, and each row lists its neighbours of lower colours first, so Gauss-Seidel
+// two of a colour share a link, and each row lists its neighbours of lower colours first, so Gauss-Seidel
 // sweeps can relax a whole colour in parallel.
 #include <array>
 #include <vector>
