@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +25,7 @@
 #include "weft/farm/status.hpp"
 #include "weft/farm/summary.hpp"
 #include "weft/scene/load.hpp"
+#include "weft/scene/read_text_file.hpp"
 
 namespace weft::app {
 namespace {
@@ -37,16 +37,6 @@ constexpr int kInProgress = 6;
 constexpr int kTimedOut = 124;
 
 std::string absolute(const std::string& path) { return fs::absolute(path).lexically_normal().string(); }
-
-std::string read_text(const std::string& path, const char* what) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw IoError(path + ": cannot read " + what + ": is a directory");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw IoError(path + ": cannot read " + what + ": " + std::strerror(errno));
-  std::ostringstream text;
-  text << f.rdbuf();
-  return text.str();
-}
 
 // The job of WORK: a chunked shot, a wedge or study manifest, or a regression suite. Everything is checked
 // before anything is written.
@@ -63,7 +53,7 @@ farm::Job build_job(const FarmSubmitArgs& args) {
     place.dir = dir_or("farm/" + stem);
     return farm::shot_job(place.work, scene.frames.start, scene.frames.end, args.chunks, place);
   }
-  const std::string text = read_text(args.work, "farm work");
+  const std::string text = scene::read_text_file(args.work, "farm work");
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   const std::string kind = j.is_object() ? j.value("kind", "") : "";
   if (kind == "wedge") {

@@ -1,16 +1,13 @@
 // `weft wedge SCENE --set POINTER=V1,V2 ... -o DIR`: one scene per combination and DIR/wedge.json
 // (lib/weft/farm/wedge.hpp).
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "commands.hpp"
 #include "errors.hpp"
 #include "weft/core/error.hpp"
 #include "weft/farm/wedge.hpp"
+#include "weft/scene/read_text_file.hpp"
 
 namespace weft::app {
 
@@ -18,12 +15,7 @@ int wedge_command(const WedgeArgs& args) {
   return guarded(args.scene, [&] {
     std::vector<farm::WedgeSet> sets;
     for (const std::string& s : args.sets) sets.push_back(farm::parse_wedge_set(s));
-    std::ifstream file(args.scene, std::ios::binary);
-    if (!file || std::filesystem::is_directory(args.scene))
-      throw IoError(args.scene + ": cannot read scene: " + std::strerror(errno ? errno : EISDIR));
-    std::ostringstream text;
-    text << file.rdbuf();
-    const farm::Wedge wedge = farm::expand_wedge(args.scene, text.str(), sets);
+    const farm::Wedge wedge = farm::expand_wedge(args.scene, scene::read_text_file(args.scene, "scene"), sets);
     const std::string dir =
         args.output_dir.empty() ? "wedge/" + std::filesystem::path(args.scene).stem().string() : args.output_dir;
     farm::write_wedge(wedge, dir);

@@ -1,15 +1,12 @@
 #include "weft/farm/suite.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "weft/core/error.hpp"
 #include "weft/farm/job.hpp"
 #include "weft/scene/document.hpp"
 #include "weft/scene/json_reader.hpp"
+#include "weft/scene/read_text_file.hpp"
 
 namespace weft::farm {
 namespace {
@@ -68,15 +65,10 @@ Suite parse_suite(const std::string& text, const std::string& path, const std::s
 }
 
 Suite read_suite(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw IoError(path + ": cannot read suite: is a directory");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw IoError(path + ": cannot read suite: " + std::strerror(errno));
-  std::ostringstream text;
-  text << file.rdbuf();
+  const std::string text = scene::read_text_file(path, "suite");
   std::string base_dir = fs::path(path).parent_path().string();
   if (base_dir.empty()) base_dir = ".";
-  return parse_suite(text.str(), path, base_dir);
+  return parse_suite(text, path, base_dir);
 }
 
 void check_golden_caches(const Suite& suite) {

@@ -1,10 +1,6 @@
 #include "weft/scene/load.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "weft/core/error.hpp"
 #include "weft/scene/document.hpp"
@@ -14,6 +10,7 @@
 #include "weft/scene/read_obstacle.hpp"
 #include "weft/scene/read_selection.hpp"
 #include "weft/scene/read_sticky.hpp"
+#include "weft/scene/read_text_file.hpp"
 
 namespace weft::scene {
 
@@ -120,16 +117,10 @@ std::vector<Obstacle> read_obstacles(ObjectReader& root, const Frames& frames, s
 }  // namespace
 
 Scene load_scene(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": cannot read scene: is a directory");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw IoError(path + ": cannot read scene: " + std::strerror(errno));
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw IoError(path + ": cannot read scene: " + std::strerror(errno));
+  const std::string text = read_text_file(path, "scene");
   std::string base_dir = std::filesystem::path(path).parent_path().string();
   if (base_dir.empty()) base_dir = ".";
-  return load_scene_text(text.str(), path, base_dir);
+  return load_scene_text(text, path, base_dir);
 }
 
 Scene load_scene_text(const std::string& text, const std::string& path, const std::string& base_dir) {
