@@ -1,6 +1,6 @@
 // The refit hierarchy's feature pairs equal the all-pairs box test exactly: none missed, none twice, for point and
 // swept boxes and after the mesh has moved far from the shape the tree was built on; the pair cache holds every
-// pair a step needs while searching only now and then.
+// pair a step needs while searching only now and then, and what it selects does not depend on its history.
 #include "weft/collide/mesh_bvh.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <set>
 
 #include "weft/collide/pair_cache.hpp"
+#include "weft/core/closest_point.hpp"
 
 namespace weft::collide {
 namespace {
@@ -72,14 +73,6 @@ void expect_same(const FeaturePairs& found, const std::set<std::pair<int, int>>&
   EXPECT_EQ(got_ee, ee);
 }
 
-Vec3s relative(const Vec3s& x) {
-  Vec3 mean = Vec3::Zero();
-  for (const Vec3& p : x) mean += p / double(x.size());
-  Vec3s out = x;
-  for (Vec3& p : out) p -= mean;
-  return out;
-}
-
 const PairTest kAll = [](int, int) { return true; };
 
 TEST(MeshBvh, PairsEqualTheAllPairsBoxTest) {
@@ -105,29 +98,94 @@ TEST(MeshBvh, SweptBoxesHoldBothEnds) {
   expect_same(bvh.pairs(kAll, kAll), vf, ee);
 }
 
+// The pairs that come within `reach` at one of `samples` + 1 evenly spaced times of the step x0 -> x1 (each one
+// surely comes that close, so the cache must hold it).
+void close_pairs(const Vec3s& x0, const Vec3s& x1, const Tris& t, const std::vector<Edge>& e, double reach, int samples,
+                 std::set<std::pair<int, int>>& vf, std::set<std::pair<int, int>>& ee) {
+  for (int k = 0; k <= samples; ++k) {
+    const double s = double(k) / samples;
+    Vec3s x(x0.size());
+    for (size_t i = 0; i < x.size(); ++i) x[i] = x0[i] + s * (x1[i] - x0[i]);
+    for (int p = 0; p < int(x.size()); ++p)
+      for (int f = 0; f < int(t.size()); ++f) {
+        const Tri& tri = t[f];
+        if (tri[0] == p || tri[1] == p || tri[2] == p) continue;
+        if ((x[p] - closest_point_on_triangle(x[p], x[tri[0]], x[tri[1]], x[tri[2]]).point).norm() < reach)
+          vf.insert({p, f});
+      }
+    for (int a = 0; a < int(e.size()); ++a)
+      for (int b = a + 1; b < int(e.size()); ++b) {
+        const Edge &ea = e[a], &eb = e[b];
+        if (ea[0] == eb[0] || ea[0] == eb[1] || ea[1] == eb[0] || ea[1] == eb[1]) continue;
+        const SegmentPoints c = closest_points_on_segments(x[ea[0]], x[ea[1]], x[eb[0]], x[eb[1]]);
+        const Vec3 gap = x[ea[0]] + c.s * (x[ea[1]] - x[ea[0]]) - x[eb[0]] - c.u * (x[eb[1]] - x[eb[0]]);
+        if (gap.norm() < reach) ee.insert({a, b});
+      }
+  }
+}
+
 TEST(PairCache, HoldsEveryPairEachStepNeedsAndSearchesSeldom) {
-  // 40 steps of a crumpling grid that also falls 5 mm per step: every pair whose swept boxes overlap in a step
-  // (relative to the mean motion, which changes no pair's collision) is selected, and the list is searched far
-  // fewer times than there are steps (the fall does not count).
+  // 40 steps of a crumpling grid that also falls 5 mm per step: every pair that comes within twice the pad during a
+  // step (found at 11 times of it) is selected, with each list sorted, and the list is searched far fewer
+  // times than there are steps (the fall does not count).
   const Crumpled rest(9, 0.0), far(9, 0.06);
+  const double pad = 0.01;
   PairCache cache(rest.t, rest.x, 0.01);
   Vec3s x0 = rest.x;
+  size_t needed = 0;
   for (int step = 1; step <= 40; ++step) {
     Vec3s x1(x0.size());
     for (size_t i = 0; i < x0.size(); ++i)
       x1[i] = rest.x[i] + (far.x[i] - rest.x[i]) * (step / 40.0) - Vec3(0, 5e-3 * step, 0);
-    cache.cover(x0, x1, 0.001);
+    cache.begin_step(x0, x1);
+    cache.cover(x0, x1, pad);
     std::set<std::pair<int, int>> vf, ee;
-    all_pairs(relative(x0), relative(x1), rest.t, cache.bvh().edges(), 0.001, vf, ee);
+    close_pairs(x0, x1, rest.t, cache.bvh().edges(), 2 * pad, 10, vf, ee);
+    needed += vf.size() + ee.size();
     const FeaturePairs got = cache.select(nullptr, {}, kAll, kAll);
+    EXPECT_TRUE(std::is_sorted(got.vertex_face.begin(), got.vertex_face.end()));
+    EXPECT_TRUE(std::is_sorted(got.edge_edge.begin(), got.edge_edge.end()));
     const std::set<std::pair<int, int>> got_vf(got.vertex_face.begin(), got.vertex_face.end());
     const std::set<std::pair<int, int>> got_ee(got.edge_edge.begin(), got.edge_edge.end());
     for (const auto& p : vf) EXPECT_TRUE(got_vf.count(p)) << "step " << step << ": vertex " << p.first;
     for (const auto& p : ee) EXPECT_TRUE(got_ee.count(p)) << "step " << step << ": edges " << p.first;
     x0 = x1;
   }
+  EXPECT_GT(needed, 200u);  // the crumpling brings many pairs that close
   EXPECT_LT(cache.searches(), 20);
   EXPECT_GT(cache.searches(), 1);  // the crumpling does make it search again
+}
+
+TEST(PairCache, AfterARestartASelectDependsOnlyOnThePositions) {
+  // One cache carried through 30 steps of crumpling and then restarted, and one made at the last step's start,
+  // select the same pairs in the same order at that step: the list's history (what it holds beyond the step's
+  // needs) no longer shows. Without the restart it does.
+  const Crumpled rest(4, 0.0), far(4, 0.07);
+  const auto at = [&](int step) {
+    Vec3s x(rest.x.size());
+    for (size_t i = 0; i < x.size(); ++i) x[i] = rest.x[i] + (far.x[i] - rest.x[i]) * (step / 30.0);
+    return x;
+  };
+  PairCache carried(rest.t, rest.x, 0.01);
+  for (int step = 1; step < 30; ++step) {
+    carried.begin_step(at(step - 1), at(step));
+    carried.cover(at(step - 1), at(step), 0.005);
+    carried.select(nullptr, {}, kAll, kAll);
+  }
+  PairCache unrestarted = carried, fresh(rest.t, rest.x, 0.01);
+  carried.restart();
+  const Vec3s x0 = at(29), x1 = at(30);
+  for (PairCache* c : {&carried, &unrestarted, &fresh}) {
+    c->begin_step(x0, x1);
+    c->cover(x0, x1, 0.005);
+  }
+  const PairTest even = [](int a, int b) { return (a + b) % 2 == 0; };
+  const FeaturePairs a = carried.select(nullptr, {}, even, even), b = fresh.select(nullptr, {}, even, even);
+  ASSERT_GT(a.vertex_face.size() + a.edge_edge.size(), 20u);
+  EXPECT_EQ(a.vertex_face, b.vertex_face);
+  EXPECT_EQ(a.edge_edge, b.edge_edge);
+  const FeaturePairs c = unrestarted.select(nullptr, {}, even, even);
+  EXPECT_TRUE(c.vertex_face != a.vertex_face || c.edge_edge != a.edge_edge);
 }
 
 TEST(MeshBvh, TheNarrowTestDecidesAndTheOrderIsFixed) {

@@ -107,5 +107,35 @@ TEST(StrainLimit, AViolationAlreadyThereIsCorrectedInPositionOnly) {
   EXPECT_GT(moved, 1.0);  // the correction did happen
 }
 
+TEST(StrainLimit, VisitingOnlyEdgesAtChangedVerticesEqualsVisitingEveryEdge) {
+  // After its first sweep, limit_strain looks only at edges with an end changed since their colour's last turn. A
+  // call with one sweep visits every edge, so calling it sweep after sweep is the plain Gauss-Seidel over all edges:
+  // the two agree bit for bit, with contact normals and the push too, on a patch that needs many sweeps.
+  const model::ClothSystem s = patch(13);
+  const double dt = 1e-3;
+  Vec3s normal(s.vertex_count, Vec3::Zero());
+  for (int i = 0; i < s.vertex_count; i += 3) normal[i] = Vec3::UnitY();
+  const Vec3s start = wild_velocities(s.vertex_count, dt, s.shortest_edge, 11);
+  Vec3s v = start, push(s.vertex_count, Vec3::Zero());
+  std::vector<char> touched;
+  const StrainReport report = limit_strain(s, s.rest, dt, 0.1, 300, normal, touched, v, push);
+  Vec3s v_all = start, push_all(s.vertex_count, Vec3::Zero());
+  std::vector<char> touched_all;
+  int sweeps = 0, corrected = 0;
+  for (; sweeps < 300; ++sweeps) {
+    const int c = limit_strain(s, s.rest, dt, 0.1, 1, normal, touched_all, v_all, push_all).corrected_edges;
+    corrected += c;
+    if (c == 0) break;
+  }
+  ASSERT_GT(report.sweeps, 10);
+  EXPECT_EQ(report.sweeps, sweeps);
+  EXPECT_EQ(report.corrected_edges, corrected);
+  EXPECT_EQ(touched, touched_all);
+  for (int i = 0; i < s.vertex_count; ++i) {
+    EXPECT_EQ(v[i], v_all[i]) << "vertex " << i;
+    EXPECT_EQ(push[i], push_all[i]) << "vertex " << i;
+  }
+}
+
 }  // namespace
 }  // namespace weft::integrate

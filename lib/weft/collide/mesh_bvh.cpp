@@ -93,7 +93,7 @@ struct MeshBvh::Visit {
   const PairTest& vertex_face;
   const PairTest& edge_edge;
   const std::vector<char>* vertex_dirty;  // null: every pair; else only pairs with a dirty vertex
-  const std::vector<char>& slot_dirty;    // per slot: holds a dirty vertex
+  const std::vector<char>& slot_dirty;    // per slot: holds a dirty vertex (with vertex_dirty)
   FeaturePairs out;
 
   bool is_dirty(std::initializer_list<int> vertices) const {
@@ -141,38 +141,61 @@ struct MeshBvh::Visit {
 FeaturePairs MeshBvh::pairs(const PairTest& vertex_face, const PairTest& edge_edge,
                             const std::vector<char>* dirty) const {
   if (nodes_.empty()) return {};
-  std::vector<char> slot_dirty, node_dirty;
+  const size_t n = slot_triangles_.size();
+  std::vector<char> slot_dirty;
+  const auto merged = [](const std::vector<Visit>& visits) {
+    FeaturePairs all;
+    for (const Visit& v : visits) {
+      all.vertex_face.insert(all.vertex_face.end(), v.out.vertex_face.begin(), v.out.vertex_face.end());
+      all.edge_edge.insert(all.edge_edge.end(), v.out.edge_edge.begin(), v.out.edge_edge.end());
+      all.vertex_face_candidates += v.out.vertex_face_candidates;
+      all.edge_edge_candidates += v.out.edge_edge_candidates;
+    }
+    return all;
+  };
   if (dirty) {
-    slot_dirty.resize(slot_triangles_.size());
-    for (size_t k = 0; k < slot_triangles_.size(); ++k) {
+    // A query per triangle with a dirty vertex: every pair with a dirty vertex lies between a dirty triangle and
+    // another (the one owning it, and the triangle or edge it meets), visited once: from the smaller slot when both
+    // are dirty. A few dirty vertices cost their own queries, not a traversal of the whole tree.
+    slot_dirty.resize(n);
+    std::vector<int> queries;
+    for (size_t k = 0; k < n; ++k) {
       const Tri& t = slot_triangles_[k];
       slot_dirty[k] = (*dirty)[t[0]] || (*dirty)[t[1]] || (*dirty)[t[2]];
+      if (slot_dirty[k]) queries.push_back(static_cast<int>(k));
     }
-    node_dirty.resize(nodes_.size());
-    for (int i = static_cast<int>(nodes_.size()) - 1; i >= 0; --i) {
-      const TreeNode& n = nodes_[i];
-      if (n.left >= 0) {
-        node_dirty[i] = node_dirty[n.left] || node_dirty[n.right];
-        continue;
+    constexpr size_t kChunk = 32;  // queries per task, fixed so the result's order is the same at any thread count
+    std::vector<Visit> visits((queries.size() + kChunk - 1) / kChunk,
+                              Visit{*this, vertex_face, edge_edge, dirty, slot_dirty, {}});
+    tbb::parallel_for(size_t(0), visits.size(), [&](size_t c) {
+      std::vector<int> stack;
+      for (size_t q = c * kChunk; q < std::min(queries.size(), (c + 1) * kChunk); ++q) {
+        const int f = queries[q];
+        const Box3& box = triangle_box_[f];
+        stack.assign(1, 0);
+        while (!stack.empty()) {
+          const TreeNode& node = nodes_[stack.back()];
+          stack.pop_back();
+          if (!node.box.intersects(box)) continue;
+          if (node.left >= 0) {
+            stack.push_back(node.right);
+            stack.push_back(node.left);
+            continue;
+          }
+          for (int g = node.first; g < node.first + node.count; ++g)
+            if (g != f && !(slot_dirty[g] && g < f)) visits[c].triangles(f, g);
+        }
       }
-      for (int k = n.first; k < n.first + n.count; ++k) node_dirty[i] = node_dirty[i] || slot_dirty[k];
-    }
+    });
+    return merged(visits);
   }
   const std::vector<std::pair<int, int>> tasks = traversal_tasks(nodes_);
   std::vector<Visit> visits(tasks.size(), Visit{*this, vertex_face, edge_edge, dirty, slot_dirty, {}});
-  // Without `dirty` nothing is pruned; with it, node pairs that hold no dirty vertex are.
-  const auto skip = [&](int a, int b) { return dirty && !node_dirty[a] && !node_dirty[b]; };
   tbb::parallel_for(size_t(0), tasks.size(), [&](size_t t) {
-    run_task(nodes_, tasks[t], skip, [&](int i, int j) { visits[t].triangles(i, j); });
+    run_task(
+        nodes_, tasks[t], [](int, int) { return false; }, [&](int i, int j) { visits[t].triangles(i, j); });
   });
-  FeaturePairs all;
-  for (const Visit& v : visits) {
-    all.vertex_face.insert(all.vertex_face.end(), v.out.vertex_face.begin(), v.out.vertex_face.end());
-    all.edge_edge.insert(all.edge_edge.end(), v.out.edge_edge.begin(), v.out.edge_edge.end());
-    all.vertex_face_candidates += v.out.vertex_face_candidates;
-    all.edge_edge_candidates += v.out.edge_edge_candidates;
-  }
-  return all;
+  return merged(visits);
 }
 
 }  // namespace weft::collide

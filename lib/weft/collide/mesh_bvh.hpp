@@ -47,8 +47,8 @@ class MeshBvh {
   void refit(std::vector<Box3> vertex_boxes);
 
   /// Every vertex-face and edge-edge pair sharing no vertex whose boxes overlap and that passes its test; with
-  /// `dirty` (#V), only those with a dirty vertex, and subtrees without one are not visited. The traversal runs in
-  /// parallel over fixed subtrees, so the order of the result does not depend on the thread count.
+  /// `dirty` (#V), only those with a dirty vertex, found by one query per triangle that holds one. The traversal runs
+  /// in parallel over fixed subtrees, so the order of the result does not depend on the thread count.
   FeaturePairs pairs(const PairTest& vertex_face, const PairTest& edge_edge,
                      const std::vector<char>* dirty = nullptr) const;
 

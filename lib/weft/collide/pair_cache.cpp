@@ -4,9 +4,20 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
+
+#include "weft/core/closest_point.hpp"
 
 namespace weft::collide {
 namespace {
+
+// Slack on the rooms' distance test: above the round-off of a closest-point distance (near-parallel edges, about
+// sqrt(machine epsilon) x length), far below a margin.
+constexpr double kRoomSlack = 1e-7;  // m
+
+// How far a new room's centre leads the vertex along its motion, in margins: cloth moves smoothly, so a vertex stays
+// longer in a room ahead of it. Below 1, the room still holds the step's whole path with the pad.
+constexpr double kLead = 0.8;
 
 Vec3 mean(const Vec3s& x) {
   Vec3 sum = Vec3::Zero();
@@ -14,59 +25,96 @@ Vec3 mean(const Vec3s& x) {
   return x.empty() ? sum : Vec3(sum / double(x.size()));
 }
 
+double farthest(const Vec3& c, const Vec3& a, const Vec3& b) {
+  return std::sqrt(std::max((a - c).squaredNorm(), (b - c).squaredNorm()));
+}
+
 }  // namespace
 
 PairCache::PairCache(Tris triangles, const Vec3s& x, double margin) : bvh_(std::move(triangles), x), margin_(margin) {}
 
+void PairCache::restart() {
+  room_.clear();
+  seen_box_.clear();
+  seen_.clear();
+}
+
+void PairCache::begin_step(const Vec3s& x0, const Vec3s& x1) {
+  c0_ = mean(x0);
+  c1_ = mean(x1);
+}
+
 void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
-  const Vec3 c0 = mean(x0), c1 = mean(x1);
   const size_t n = x0.size();
-  now_.resize(n);
   const bool is_new = room_.size() != n;
+  if (is_new) now_.assign(n, Box3());
   std::vector<char> left(n, 0);  // vertices whose box of this step left their room
-  size_t left_count = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const Vec3 a = x0[i] - c0, b = x1[i] - c1;
-    now_[i] = Box3(a.cwiseMin(b).array() - pad, a.cwiseMax(b).array() + pad);
-    left[i] = is_new || !room_[i].contains(now_[i]);
-    left_count += left[i];
-  }
-  // The boxes of the step per triangle and per edge, for select().
-  const Tris& triangles = bvh_.triangles();
-  const std::vector<Edge>& edges = bvh_.edges();
-  triangle_now_.resize(triangles.size());
-  edge_now_.resize(edges.size());
-  for (size_t f = 0; f < triangles.size(); ++f)
-    triangle_now_[f] = now_[triangles[f][0]].merged(now_[triangles[f][1]]).merged(now_[triangles[f][2]]);
-  for (size_t e = 0; e < edges.size(); ++e) edge_now_[e] = now_[edges[e][0]].merged(now_[edges[e][1]]);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      const Vec3 a = x0[i] - c0_, b = x1[i] - c1_;
+      const Box3 box(a.cwiseMin(b).array() - pad, a.cwiseMax(b).array() + pad);
+      now_[i] = box;
+      left[i] = is_new || farthest(room_[i].center, a, b) + pad > room_[i].radius;
+    }
+  });
+  const size_t left_count = std::count(left.begin(), left.end(), 1);
   if (left_count == 0) return;
   room_.resize(n);
-  for (size_t i = 0; i < n; ++i)
-    if (left[i]) room_[i] = Box3(now_[i].min().array() - margin_, now_[i].max().array() + margin_);
-  bvh_.refit(room_);
-  const PairTest any = [](int, int) { return true; };
+  const auto new_room = [&](size_t i) {
+    const Vec3 a = x0[i] - c0_, b = x1[i] - c1_, c = 0.5 * (a + b);
+    room_[i] = {c + kLead * margin_ * (b - a).normalized(), farthest(c, a, b) + pad + margin_};
+  };
   ++searches_;
   // Few vertices out of room: the pairs of the others stay (their rooms did not change); those of the vertices that
   // left are dropped and searched again, visiting only the subtrees that hold them.
   if (!is_new && left_count * kPartialShare < n) {
     for (size_t v = 0; v < n; ++v) {
       if (!left[v]) continue;
+      new_room(v);
       for (int e : of_vertex_[v])
         if (entries_[e].is_alive) {
           entries_[e].is_alive = false;
           ++dead_;
         }
     }
-    add(bvh_.pairs(any, any, &left));
+    search(&left);
     if (4 * dead_ > entries_.size()) compact();
     return;
   }
-  for (size_t i = 0; i < n; ++i) room_[i] = Box3(now_[i].min().array() - margin_, now_[i].max().array() + margin_);
-  bvh_.refit(room_);
+  for (size_t i = 0; i < n; ++i) new_room(i);
   entries_.clear();
   dead_ = 0;
   of_vertex_.assign(n, {});
-  add(bvh_.pairs(any, any));
+  search(nullptr);
+}
+
+void PairCache::search(const std::vector<char>* left) {
+  // The tree over the rooms' boxes proposes; the rooms themselves decide. While each vertex's path stays in its
+  // room shrunk by the pad, every point of a triangle or an edge stays within the largest room radius of its
+  // vertices (less the pad) of the same point of the primitive spanned by the rooms' centres (a point of a
+  // primitive is a convex combination of its vertices). So two primitives come within twice the pad only if
+  // those spanned by the centres come within the sum of those radii.
+  std::vector<Box3> boxes(room_.size());
+  for (size_t i = 0; i < room_.size(); ++i)
+    boxes[i] = Box3(room_[i].center.array() - room_[i].radius, room_[i].center.array() + room_[i].radius);
+  bvh_.refit(std::move(boxes));
+  const Tris& triangles = bvh_.triangles();
+  const std::vector<Edge>& edges = bvh_.edges();
+  const auto c = [&](int v) -> const Vec3& { return room_[v].center; };
+  const auto r = [&](int v) { return room_[v].radius; };
+  add(bvh_.pairs(
+      [&](int p, int f) {
+        const Tri& t = triangles[f];
+        const double d = (c(p) - closest_point_on_triangle(c(p), c(t[0]), c(t[1]), c(t[2])).point).norm();
+        return d < r(p) + std::max({r(t[0]), r(t[1]), r(t[2])}) + kRoomSlack;
+      },
+      [&](int i, int j) {
+        const Edge &a = edges[i], &b = edges[j];
+        const SegmentPoints q = closest_points_on_segments(c(a[0]), c(a[1]), c(b[0]), c(b[1]));
+        const Vec3 gap = c(a[0]) + q.s * (c(a[1]) - c(a[0])) - c(b[0]) - q.u * (c(b[1]) - c(b[0]));
+        return gap.norm() < std::max(r(a[0]), r(a[1])) + std::max(r(b[0]), r(b[1])) + kRoomSlack;
+      },
+      left));
 }
 
 void PairCache::add(const FeaturePairs& found) {
@@ -95,48 +143,82 @@ void PairCache::compact() {
     for (int v : entries_[k].quad) of_vertex_[v].push_back(static_cast<int>(k));
 }
 
+bool PairCache::overlaps(const Entry& e) const {
+  const std::array<int, 4>& q = e.quad;
+  return e.is_vertex_face ? now_[q[0]].intersects(now_[q[1]].merged(now_[q[2]]).merged(now_[q[3]]))
+                          : now_[q[0]].merged(now_[q[1]]).intersects(now_[q[2]].merged(now_[q[3]]));
+}
+
+void PairCache::gather(const std::vector<char>& flagged, std::vector<const Entry*>& out) {
+  mark_.resize(entries_.size(), 0);
+  const size_t start = out.size();
+  for (size_t v = 0; v < flagged.size(); ++v)
+    if (flagged[v])
+      for (int e : of_vertex_[v])
+        if (entries_[e].is_alive && !mark_[e]) {
+          mark_[e] = 1;
+          out.push_back(&entries_[e]);
+        }
+  for (size_t k = start; k < out.size(); ++k) mark_[out[k] - entries_.data()] = 0;
+}
+
 FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& skip, const PairTest& vertex_face,
-                               const PairTest& edge_edge) const {
-  const size_t total = entries_.size();
-  std::vector<char> state(total, 0);  // 1: to look at, 2: boxes overlap, 3: and the test holds
+                               const PairTest& edge_edge) {
+  const size_t n = now_.size();
+  std::vector<const Entry*> look;  // the pairs to look at
   if (dirty) {
-    for (size_t v = 0; v < dirty->size(); ++v)
-      if ((*dirty)[v])
-        for (int e : of_vertex_[v]) state[e] = entries_[e].is_alive;
+    gather(*dirty, look);
   } else {
-    for (size_t k = 0; k < total; ++k) state[k] = entries_[k].is_alive;
+    std::vector<char> grew(n, 1);
+    size_t grew_count = n;
+    if (seen_box_.size() == n) {
+      grew_count = 0;
+      for (size_t i = 0; i < n; ++i) grew_count += grew[i] = !seen_box_[i].contains(now_[i]);
+    }
+    if (grew_count * kPartialShare < n) {
+      gather(grew, look);
+      for (const Entry& e : seen_)
+        if (!(grew[e.quad[0]] || grew[e.quad[1]] || grew[e.quad[2]] || grew[e.quad[3]])) look.push_back(&e);
+    } else {
+      // The whole list, remembered with the boxes for the step's later selects.
+      std::vector<char> hit(entries_.size(), 0);
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, entries_.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t k = r.begin(); k < r.end(); ++k) hit[k] = entries_[k].is_alive && overlaps(entries_[k]);
+      });
+      seen_box_ = now_;
+      seen_.clear();
+      for (size_t k = 0; k < entries_.size(); ++k)
+        if (hit[k]) seen_.push_back(entries_[k]);
+      for (const Entry& e : seen_) look.push_back(&e);
+    }
   }
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, total, 2048), [&](const tbb::blocked_range<size_t>& r) {
+  std::vector<char> state(look.size(), 0);  // 2: boxes overlap, 3: and the test holds
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, look.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t k = r.begin(); k < r.end(); ++k) {
-      if (!state[k]) continue;
-      state[k] = 0;
-      const Entry& e = entries_[k];
-      const bool overlap = e.is_vertex_face ? now_[e.first].intersects(triangle_now_[e.second])
-                                            : edge_now_[e.first].intersects(edge_now_[e.second]);
-      if (!overlap || (skip && skip(e.quad))) continue;
+      const Entry& e = *look[k];
+      if (!overlaps(e) || (skip && skip(e.quad))) continue;
       state[k] = 2;
       if (e.is_vertex_face ? vertex_face(e.first, e.second) : edge_edge(e.first, e.second)) state[k] = 3;
     }
   });
   FeaturePairs out;
-  for (size_t k = 0; k < total; ++k) {
-    const Entry& e = entries_[k];
+  for (size_t k = 0; k < look.size(); ++k) {
+    const Entry& e = *look[k];
     (e.is_vertex_face ? out.vertex_face_candidates : out.edge_edge_candidates) += state[k] > 1;
     if (state[k] == 3) (e.is_vertex_face ? out.vertex_face : out.edge_edge).emplace_back(e.first, e.second);
   }
+  std::sort(out.vertex_face.begin(), out.vertex_face.end());
+  std::sort(out.edge_edge.begin(), out.edge_edge.end());
   return out;
 }
 
 StepCollisions PairCache::collisions(const Vec3s& x0, const Vec3s& x1, double min_distance,
-                                     const std::vector<char>* dirty, const SkipPair& skip) const {
+                                     const std::vector<char>* dirty, const SkipPair& skip) {
   const Tris& triangles = bvh_.triangles();
   const std::vector<Edge>& edges = bvh_.edges();
-  StepCollisions out = select(
+  return select(
       dirty, skip, [&](int p, int f) { return vertex_face_meets(x0, x1, p, triangles[f], min_distance); },
       [&](int i, int j) { return edge_edge_meets(x0, x1, edges[i], edges[j], min_distance); });
-  std::sort(out.vertex_face.begin(), out.vertex_face.end());
-  std::sort(out.edge_edge.begin(), out.edge_edge.end());
-  return out;
 }
 
 }  // namespace weft::collide

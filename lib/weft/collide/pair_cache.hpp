@@ -2,13 +2,17 @@
 // The candidate pairs of cloth-cloth contact, kept over many steps (a Verlet list over the refit hierarchy).
 //
 // Each search of mesh_bvh.hpp pays for a traversal in which every triangle meets its neighbours. Cloth moves
-// coherently, so the cache searches with every vertex's box grown by a margin and reuses that list for as long as
-// each vertex's box of the current step, grown by what the caller asks, stays inside the box it was searched
-// with: a pair whose current boxes overlap then had overlapping boxes at the search, so it is on the list. When a
-// few vertices leave their box, only their pairs are searched again. The
-// boxes are taken relative to the mean motion of all vertices (a common translation, linear over the step, changes
-// no pair's distance or collision), so a falling or carried cloth keeps its list. Deterministic: the list's order
-// is the traversal's, and when to search again depends only on the positions.
+// coherently, so the cache gives every vertex a room, a ball around its path grown by a margin, searches once for
+// the pairs whose rooms can come within reach of each other, and reuses that list for as long as each vertex's path
+// of the current step, grown by what the caller asks, stays in its room: a pair that comes that close then is on
+// the list. When a few vertices leave their rooms, only their pairs are searched again. Balls, unlike boxes, do not
+// grow when the cloth is tilted against the axes, so neighbours a few edges apart on a flat patch stay off the
+// list. Positions are taken relative to the mean motion of the step (a common translation, linear over the step,
+// changes no pair's distance or collision), so a falling or carried cloth keeps its list.
+//
+// Within a step the list is narrowed once more: a select over every pair remembers those whose boxes overlapped,
+// and a later select of the step (smaller pads, a few velocities changed) looks only at those and at the pairs of
+// vertices whose box grew since. Results are sorted, so their order never depends on the list's history.
 #include <functional>
 #include <vector>
 
@@ -24,32 +28,38 @@ using SkipPair = std::function<bool(const std::array<int, 4>&)>;
 class PairCache {
  public:
   /// A cache over `triangles` at positions x (m); `margin` (m) is how far a vertex may move, relative to the
-  /// mean motion, before the list is searched again.
+  /// mean motion, before its pairs are searched again.
   PairCache(Tris triangles, const Vec3s& x, double margin);
 
   const MeshBvh& bvh() const { return bvh_; }
 
-  /// Makes the list hold every pair whose boxes over the step x0 -> x1 (m), grown by `pad` (m), overlap;
-  /// searches the tree again only when a vertex has left the room it had.
+  /// Starts a step from x0 to x1 (m): until the next call, boxes are taken relative to the mean motion from x0 to
+  /// x1. Without a call, relative to none (sound too, as any common motion is).
+  void begin_step(const Vec3s& x0, const Vec3s& x1);
+
+  /// Makes the list hold every pair that may come within twice `pad` (m) over the step x0 -> x1 (m), vertices
+  /// moving linearly; searches the tree again only when a vertex has left its room.
   void cover(const Vec3s& x0, const Vec3s& x1, double pad);
 
-  /// Pairs of the list whose boxes of the last cover() overlap (a superset of what that step needs). With
-  /// `dirty` (#V), only pairs with a dirty vertex; `skip` drops pairs too. Then `test` decides, in parallel; the
-  /// result keeps the list's order.
+  /// Pairs of the list whose boxes over the step of the last cover(), grown by its pad, overlap (every pair that
+  /// comes within twice the pad, and some that do not), each list sorted. With `dirty` (#V), only pairs with a
+  /// dirty vertex; `skip` drops pairs too. Then `test` decides, in parallel.
   FeaturePairs select(const std::vector<char>* dirty, const SkipPair& skip, const PairTest& vertex_face,
-                      const PairTest& edge_edge) const;
+                      const PairTest& edge_edge);
 
   /// The pairs that come within `min_distance` (m) during the step of the last cover() (x0 -> x1), conservative
   /// (step_collisions.hpp), each list sorted; `dirty` and `skip` as for select().
   StepCollisions collisions(const Vec3s& x0, const Vec3s& x1, double min_distance,
-                            const std::vector<char>* dirty = nullptr, const SkipPair& skip = {}) const;
+                            const std::vector<char>* dirty = nullptr, const SkipPair& skip = {});
 
-  /// Forgets the list, so the next cover() searches everything: its order then depends only on the positions from
-  /// here on (a resumed run and an uninterrupted one restart at the same frames and agree bit for bit).
-  void restart() { room_.clear(); }
+  /// Forgets the list and the rooms, so the next cover() searches everything. What a select() passes to its test
+  /// depends on what the list holds beyond the step's needs, hence on the rooms' history; after a restart, only on
+  /// the positions since (a resumed run and an uninterrupted one restart at the same frames and agree bit for bit).
+  void restart();
 
   long long searches() const { return searches_; }  ///< traversals so far (partial ones too)
-  /// A search is partial (only the pairs of vertices that left their room) while fewer than 1 in this many left.
+  /// A search is partial (only the pairs of vertices that left their room) while fewer than 1 in this many left;
+  /// likewise a select looks only at the remembered pairs while fewer than 1 in this many boxes grew.
   static constexpr size_t kPartialShare = 8;
   size_t size() const { return entries_.size() - dead_; }  ///< pairs on the list
 
@@ -60,17 +70,30 @@ class PairCache {
     std::array<int, 4> quad;  ///< its four vertices
     bool is_alive;
   };
+  struct Room {
+    Vec3 center;  ///< m, relative to the mean motion
+    double radius;
+  };
+  void search(const std::vector<char>* left);
   void add(const FeaturePairs& found);
   void compact();
+  bool overlaps(const Entry& e) const;
+  /// The alive entries with a flagged vertex, each once.
+  void gather(const std::vector<char>& flagged, std::vector<const Entry*>& out);
 
   MeshBvh bvh_;
   double margin_;
-  std::vector<Entry> entries_;  ///< the list, in the order found; dead ones wait for compact()
+  Vec3 c0_ = Vec3::Zero(), c1_ = Vec3::Zero();  ///< the step's reference motion (begin_step)
+  std::vector<Entry> entries_;                  ///< the list, in the order found; dead ones wait for compact()
   size_t dead_ = 0;
   std::vector<std::vector<int>> of_vertex_;  ///< per vertex, its entries (dead ones too)
-  std::vector<Box3> room_;  ///< per vertex, the box the list was searched with (relative to the mean motion)
-  std::vector<Box3> now_;   ///< per vertex, the box of the last cover()
-  std::vector<Box3> triangle_now_, edge_now_;  ///< the same per triangle and per edge
+  std::vector<Room> room_;                   ///< per vertex, the ball its pairs were searched with
+  std::vector<Box3> now_;                    ///< per vertex, the box of the last cover()
+  // The last select over the whole list: each vertex's box then, and the pairs whose boxes overlapped. A pair whose
+  // boxes overlap now either has a vertex whose box is not inside its box then, or was one of those pairs.
+  std::vector<Box3> seen_box_;
+  std::vector<Entry> seen_;
+  std::vector<char> mark_;  ///< per entry, scratch for gather()
   long long searches_ = 0;
 };
 

@@ -27,8 +27,8 @@ Vec3 segment_gap(const Vec3s& x, const Edge& a, const Edge& b, const SegmentPoin
   return x[a[0]] + s.s * (x[a[1]] - x[a[0]]) - (x[b[0]] + s.u * (x[b[1]] - x[b[0]]));
 }
 
-// The pairs closer than h at x, in the cache's order (the cache covers x grown by h / 2).
-std::vector<Pair> close_pairs(const PairCache& cache, const Vec3s& x, double h) {
+// The pairs closer than h at x, sorted (the cache covers x grown by h / 2).
+std::vector<Pair> close_pairs(PairCache& cache, const Vec3s& x, double h) {
   const Tris& triangles = cache.bvh().triangles();
   const std::vector<Edge>& edges = cache.bvh().edges();
   const auto face_point = [&](int p, int f) {
@@ -66,9 +66,8 @@ std::vector<Pair> close_pairs(const PairCache& cache, const Vec3s& x, double h) 
 
 }  // namespace
 
-RepulsionReport apply_repulsions(const PairCache& cache, const Vec3s& x, const std::vector<double>& mass,
-                                 const Vec3s& held, const RepulsionSettings& settings, double dt, Vec3s& v,
-                                 std::vector<char>& changed) {
+RepulsionReport apply_repulsions(PairCache& cache, const Vec3s& x, const std::vector<double>& mass, const Vec3s& held,
+                                 const RepulsionSettings& settings, double dt, Vec3s& v, std::vector<char>& changed) {
   RepulsionReport report;
   const double h = settings.thickness;
   if (!(h > 0.0)) return report;

@@ -28,8 +28,7 @@ struct RepulsionReport {
 /// and is immovable for those that would push it in. Pairs are handled one after another in a fixed order
 /// (deterministic); each impulse is equal and opposite over its pair, so linear momentum is kept. Vertices whose
 /// velocity changed are marked in `changed` (#V).
-RepulsionReport apply_repulsions(const PairCache& cache, const Vec3s& x, const std::vector<double>& mass,
-                                 const Vec3s& held, const RepulsionSettings& settings, double dt, Vec3s& v,
-                                 std::vector<char>& changed);
+RepulsionReport apply_repulsions(PairCache& cache, const Vec3s& x, const std::vector<double>& mass, const Vec3s& held,
+                                 const RepulsionSettings& settings, double dt, Vec3s& v, std::vector<char>& changed);
 
 }  // namespace weft::collide

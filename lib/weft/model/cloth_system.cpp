@@ -144,15 +144,18 @@ ClothSystem build_cloth_system(const std::vector<scene::Cloth>& cloths) {
       ++colour;
     if (colour == int(s.edge_colors.size())) s.edge_colors.emplace_back();
     s.edge_colors[colour].push_back(e);
+    s.edge_color.push_back(colour);
     colours_of_vertex[s.edges[e].a].push_back(colour);
     colours_of_vertex[s.edges[e].b].push_back(colour);
   }
 
-  std::vector<int> tri_vertices, hinge_vertices;
+  std::vector<int> tri_vertices, hinge_vertices, edge_vertices;
   for (const Tri& t : s.triangles) tri_vertices.insert(tri_vertices.end(), t.begin(), t.end());
   for (const Hinge& h : s.hinges) hinge_vertices.insert(hinge_vertices.end(), h.v.begin(), h.v.end());
+  for (const Edge& e : s.edges) edge_vertices.insert(edge_vertices.end(), {e.a, e.b});
   s.tri_incidence = make_incidence(s.vertex_count, tri_vertices);
   s.hinge_incidence = make_incidence(s.vertex_count, hinge_vertices);
+  s.edge_incidence = make_incidence(s.vertex_count, edge_vertices);
   return s;
 }
 

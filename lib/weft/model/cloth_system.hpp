@@ -54,9 +54,11 @@ struct ClothSystem {
   std::vector<Hinge> hinges;
   std::vector<Edge> edges;
   std::vector<std::vector<int>> edge_colors;  ///< edges grouped so no two in a group share a vertex
+  std::vector<int> edge_color;                ///< #E, the group of each edge
   std::vector<ClothRange> cloths;
   Incidence tri_incidence;      ///< corners of triangles
   Incidence hinge_incidence;    ///< corners of hinges
+  Incidence edge_incidence;     ///< ends of edges
   std::vector<char> is_pinned;  ///< #V
   double shortest_edge = 0.0;   ///< m
 };

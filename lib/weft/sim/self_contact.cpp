@@ -26,6 +26,7 @@ void SelfContact::repel(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v) 
   const int n = system_.vertex_count;
   Vec3s x1(n);
   for (int i = 0; i < n; ++i) x1[i] = x[i] + dt * v[i];
+  cache_.begin_step(x, x1);  // the step's reference motion, for every cover of the step
   cache_.cover(x, x1, 0.5 * thickness_);
   std::vector<char> changed(n, 0);
   collide::apply_repulsions(cache_, x, mass_, held, {thickness_, stiffness_, friction_}, dt, v, changed);

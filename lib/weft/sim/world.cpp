@@ -298,12 +298,14 @@ std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
                                 touched, v, contact_memory_.push);
     if (strain.corrected_edges == 0) break;
   }
-  // A collision impulse can push a vertex near an obstacle into it: obstacle contact once more, then the cloth-cloth
-  // pairs of the vertices it moved, which are now held (pushed out of the obstacle only).
+  // A collision impulse can push a vertex near an obstacle into it: obstacle contact once more for the vertices
+  // cloth-cloth contact moved, then the cloth-cloth pairs of those it moved, which are now held (pushed out of the
+  // obstacle only).
   if (obstacles_.empty()) return {};
-  const Vec3s before = v;
-  respond(t1, dt, {}, v);
   std::vector<char> moved(system_.vertex_count, 0);
+  for (int i = 0; i < system_.vertex_count; ++i) moved[i] = v[i] != start[i];
+  const Vec3s before = v;
+  respond(t1, dt, moved, v);
   bool any = false;
   for (int i = 0; i < system_.vertex_count; ++i) any = (moved[i] = v[i] != before[i]) || any;
   if (any && !self_contact_->resolve(state_.x, dt, contact_memory_.normal, v, pressed, why, &moved))
