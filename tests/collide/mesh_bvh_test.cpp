@@ -188,6 +188,26 @@ TEST(PairCache, AfterARestartASelectDependsOnlyOnThePositions) {
   EXPECT_TRUE(c.vertex_face != a.vertex_face || c.edge_edge != a.edge_edge);
 }
 
+TEST(MeshBvh, DirtyPairsAreThePairsWithADirtyVertex) {
+  // The queries of the triangles holding dirty vertices find exactly the pairs of a full traversal that have one,
+  // each once.
+  const Crumpled rest(6, 0.0), moved(6, 0.08);
+  MeshBvh bvh(rest.t, rest.x);
+  bvh.refit(moved.x, 0.02);
+  std::vector<char> dirty(rest.x.size(), 0);
+  for (int v : {3, 27, 28, 55, 91}) dirty[v] = 1;
+  const FeaturePairs all = bvh.pairs(kAll, kAll);
+  std::set<std::pair<int, int>> vf, ee;
+  for (const auto& [p, f] : all.vertex_face)
+    if (dirty[p] || dirty[rest.t[f][0]] || dirty[rest.t[f][1]] || dirty[rest.t[f][2]]) vf.insert({p, f});
+  for (const auto& [a, b] : all.edge_edge) {
+    const Edge &ea = bvh.edges()[a], &eb = bvh.edges()[b];
+    if (dirty[ea[0]] || dirty[ea[1]] || dirty[eb[0]] || dirty[eb[1]]) ee.insert({a, b});
+  }
+  ASSERT_GT(vf.size() + ee.size(), 50u);
+  expect_same(bvh.pairs(kAll, kAll, &dirty), vf, ee);
+}
+
 TEST(MeshBvh, TheNarrowTestDecidesAndTheOrderIsFixed) {
   const Crumpled rest(4, 0.0), moved(4, 0.08);
   MeshBvh bvh(rest.t, rest.x);

@@ -66,7 +66,7 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
   };
   ++searches_;
   // Few vertices out of room: the pairs of the others stay (their rooms did not change); those of the vertices that
-  // left are dropped and searched again, visiting only the subtrees that hold them.
+  // left are dropped and searched again, by queries of the triangles that hold them.
   if (!is_new && left_count * kPartialShare < n) {
     for (size_t v = 0; v < n; ++v) {
       if (!left[v]) continue;
