@@ -11,6 +11,7 @@
 
 #include "weft/collide/pair_cache.hpp"
 #include "weft/core/closest_point.hpp"
+#include "weft/core/error.hpp"
 
 namespace weft::collide {
 namespace {
@@ -156,36 +157,38 @@ TEST(PairCache, HoldsEveryPairEachStepNeedsAndSearchesSeldom) {
   EXPECT_GT(cache.searches(), 1);  // the crumpling does make it search again
 }
 
-TEST(PairCache, AfterARestartASelectDependsOnlyOnThePositions) {
-  // One cache carried through 30 steps of crumpling and then restarted, and one made at the last step's start,
-  // select the same pairs in the same order at that step: the list's history (what it holds beyond the step's
-  // needs) no longer shows. Without the restart it does.
+TEST(PairCache, ARestoredCacheSelectsAsTheOriginal) {
+  // A cache carried through 20 steps of crumpling, and one restored from its state, select the same pairs in the
+  // same order over the next 10 steps: the state holds all of the list's history that shows (a checkpoint keeps
+  // it). One searched afresh at step 20 selects other pairs: the history does show.
   const Crumpled rest(4, 0.0), far(4, 0.07);
   const auto at = [&](int step) {
     Vec3s x(rest.x.size());
     for (size_t i = 0; i < x.size(); ++i) x[i] = rest.x[i] + (far.x[i] - rest.x[i]) * (step / 30.0);
     return x;
   };
-  PairCache carried(rest.t, rest.x, 0.01);
-  for (int step = 1; step < 30; ++step) {
-    carried.begin_step(at(step - 1), at(step));
-    carried.cover(at(step - 1), at(step), 0.005);
-    carried.select(nullptr, {}, kAll, kAll);
-  }
-  PairCache unrestarted = carried, fresh(rest.t, rest.x, 0.01);
-  carried.restart();
-  const Vec3s x0 = at(29), x1 = at(30);
-  for (PairCache* c : {&carried, &unrestarted, &fresh}) {
-    c->begin_step(x0, x1);
-    c->cover(x0, x1, 0.005);
-  }
   const PairTest even = [](int a, int b) { return (a + b) % 2 == 0; };
-  const FeaturePairs a = carried.select(nullptr, {}, even, even), b = fresh.select(nullptr, {}, even, even);
-  ASSERT_GT(a.vertex_face.size() + a.edge_edge.size(), 20u);
-  EXPECT_EQ(a.vertex_face, b.vertex_face);
-  EXPECT_EQ(a.edge_edge, b.edge_edge);
-  const FeaturePairs c = unrestarted.select(nullptr, {}, even, even);
-  EXPECT_TRUE(c.vertex_face != a.vertex_face || c.edge_edge != a.edge_edge);
+  const auto step_of = [&](PairCache& c, int step) {
+    c.begin_step(at(step - 1), at(step));
+    c.cover(at(step - 1), at(step), 0.005);
+    return c.select(nullptr, {}, even, even);
+  };
+  PairCache carried(rest.t, rest.x, 0.01);
+  for (int step = 1; step <= 20; ++step) step_of(carried, step);
+  PairCache restored(rest.t, rest.x, 0.01), fresh(rest.t, rest.x, 0.01);
+  restored.restore(carried.state());
+  bool is_fresh_different = false;
+  for (int step = 21; step <= 30; ++step) {
+    const FeaturePairs a = step_of(carried, step), b = step_of(restored, step), c = step_of(fresh, step);
+    ASSERT_GT(a.vertex_face.size() + a.edge_edge.size(), 20u);
+    EXPECT_EQ(a.vertex_face, b.vertex_face) << "step " << step;
+    EXPECT_EQ(a.edge_edge, b.edge_edge) << "step " << step;
+    is_fresh_different = is_fresh_different || c.vertex_face != a.vertex_face || c.edge_edge != a.edge_edge;
+  }
+  EXPECT_TRUE(is_fresh_different);
+  PairList bad = carried.state();
+  bad.vertex_face.emplace_back(0, 100000);
+  EXPECT_THROW(restored.restore(bad), InputError);
 }
 
 TEST(MeshBvh, DirtyPairsAreThePairsWithADirtyVertex) {

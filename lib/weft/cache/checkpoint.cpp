@@ -11,7 +11,7 @@ namespace weft::cache {
 namespace {
 
 constexpr char kMagic[8] = {'W', 'E', 'F', 'T', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 2;  // 2: a zone's broken flags, then its bindings
+constexpr std::uint32_t kVersion = 3;  // 2: a zone's broken flags, then its bindings; 3: the pair list
 
 class Out {
  public:
@@ -26,6 +26,10 @@ class Out {
   void put_vectors(const Vec3s& x) {
     put<std::uint64_t>(x.size());
     for (const Vec3& p : x) put(p.x()), put(p.y()), put(p.z());
+  }
+  void put_pairs(const std::vector<std::pair<int, int>>& pairs) {
+    put<std::uint64_t>(pairs.size());
+    for (const auto& [a, b] : pairs) put<std::int32_t>(a), put<std::int32_t>(b);
   }
   std::string& bytes() { return bytes_; }
 
@@ -62,6 +66,14 @@ class In {
       p = Vec3(a, b, c);
     }
     return x;
+  }
+  std::vector<std::pair<int, int>> get_pairs() {
+    std::vector<std::pair<int, int>> pairs(count(2 * sizeof(std::int32_t)));
+    for (auto& [a, b] : pairs) {
+      a = get<std::int32_t>();
+      b = get<std::int32_t>();
+    }
+    return pairs;
   }
   bool is_done() const { return at_ == bytes_.size(); }
   [[noreturn]] void damaged() const {
@@ -113,6 +125,11 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
       for (int k = 0; k < 3; ++k) payload.put(b.local[k]);
     }
   }
+  payload.put_vectors(c.pairs.room_centers);
+  payload.put<std::uint64_t>(c.pairs.room_radii.size());
+  for (double r : c.pairs.room_radii) payload.put(r);
+  payload.put_pairs(c.pairs.vertex_face);
+  payload.put_pairs(c.pairs.edge_edge);
   Out file;
   file.bytes().append(kMagic, sizeof kMagic);
   file.put(kVersion);
@@ -166,6 +183,11 @@ Checkpoint read_checkpoint(const std::string& path) {
       for (int k = 0; k < 3; ++k) b.local[k] = in.get<double>();
     }
   }
+  c.pairs.room_centers = in.get_vectors();
+  c.pairs.room_radii.resize(in.count(sizeof(double)));
+  for (double& r : c.pairs.room_radii) r = in.get<double>();
+  c.pairs.vertex_face = in.get_pairs();
+  c.pairs.edge_edge = in.get_pairs();
   if (!in.is_done()) in.damaged();
   return c;
 }

@@ -7,13 +7,16 @@
 // float64 next dt (s); strings (uint64 length + bytes) scene_hash and weft_version; vectors (uint64 count, then
 // count x 3 float64) x (m), v (m/s), warm_start (m/s); uint64 zone count, then per sticky zone: uint8 is_bound,
 // uint64 point count, per point uint8 broken, then uint64 binding count (0 or the point count), per binding int32
-// triangle, 3 float64 barycentric, 3 float64 local.
+// triangle, 3 float64 barycentric, 3 float64 local; the cloth-cloth pair list: vectors room centres (m), then uint64
+// count and count float64 room radii (m), then uint64 count and count x 2 int32 vertex-face pairs, the same for
+// edge-edge pairs (all empty without self-collision).
 // Written to checkpoint.bin.tmp and renamed, so a killed run leaves the previous checkpoint or the new one.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "weft/core/binding.hpp"
+#include "weft/core/pair_list.hpp"
 #include "weft/core/types.hpp"
 
 namespace weft::cache {
@@ -29,6 +32,7 @@ struct Checkpoint {
   Vec3s x, v;                      ///< #V x 3: m, m/s
   Vec3s warm_start;                ///< the damping solve's first guess for the next step, m/s
   std::vector<Attachments> zones;  ///< per sticky zone
+  PairList pairs;                  ///< the cloth-cloth pair list (empty without self-collision)
 };
 
 /// Writes `c` to `path` atomically; IoError naming the path on failure.

@@ -38,6 +38,7 @@ class MeshBvh {
 
   const Tris& triangles() const { return triangles_; }
   const std::vector<Edge>& edges() const { return edges_; }  ///< unique_edges(triangles)
+  int vertex_count() const { return static_cast<int>(vertex_box_.size()); }
 
   /// Each vertex's box is x grown by `pad` (m) on every side: pairs closer than 2 pad have overlapping boxes.
   void refit(const Vec3s& x, double pad);

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "weft/core/closest_point.hpp"
+#include "weft/core/error.hpp"
 
 namespace weft::collide {
 namespace {
@@ -33,8 +34,40 @@ double farthest(const Vec3& c, const Vec3& a, const Vec3& b) {
 
 PairCache::PairCache(Tris triangles, const Vec3s& x, double margin) : bvh_(std::move(triangles), x), margin_(margin) {}
 
-void PairCache::restart() {
+PairList PairCache::state() const {
+  PairList s;
+  for (const Room& r : room_) {
+    s.room_centers.push_back(r.center);
+    s.room_radii.push_back(r.radius);
+  }
+  for (const Entry& e : entries_)
+    if (e.is_alive) (e.is_vertex_face ? s.vertex_face : s.edge_edge).emplace_back(e.first, e.second);
+  std::sort(s.vertex_face.begin(), s.vertex_face.end());
+  std::sort(s.edge_edge.begin(), s.edge_edge.end());
+  return s;
+}
+
+void PairCache::restore(const PairList& s) {
+  const int n = bvh_.vertex_count();
+  const int faces = static_cast<int>(bvh_.triangles().size()), edges = static_cast<int>(bvh_.edges().size());
+  const bool fits =
+      (s.room_centers.empty() || static_cast<int>(s.room_centers.size()) == n) &&
+      s.room_radii.size() == s.room_centers.size() &&
+      std::all_of(s.vertex_face.begin(), s.vertex_face.end(),
+                  [&](const auto& p) { return p.first >= 0 && p.first < n && p.second >= 0 && p.second < faces; }) &&
+      std::all_of(s.edge_edge.begin(), s.edge_edge.end(),
+                  [&](const auto& p) { return p.first >= 0 && p.first < edges && p.second >= 0 && p.second < edges; });
+  if (!fits) throw InputError("the checkpoint's cloth-cloth pair list does not fit the scene's cloths");
   room_.clear();
+  for (size_t i = 0; i < s.room_centers.size(); ++i) room_.push_back({s.room_centers[i], s.room_radii[i]});
+  now_.assign(room_.size(), Box3());
+  entries_.clear();
+  dead_ = 0;
+  of_vertex_.assign(n, {});
+  FeaturePairs found;
+  found.vertex_face = s.vertex_face;
+  found.edge_edge = s.edge_edge;
+  add(found);
   seen_box_.clear();
   seen_.clear();
 }

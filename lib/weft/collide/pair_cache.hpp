@@ -18,6 +18,7 @@
 
 #include "weft/collide/mesh_bvh.hpp"
 #include "weft/collide/step_collisions.hpp"
+#include "weft/core/pair_list.hpp"
 #include "weft/core/types.hpp"
 
 namespace weft::collide {
@@ -52,10 +53,11 @@ class PairCache {
   StepCollisions collisions(const Vec3s& x0, const Vec3s& x1, double min_distance,
                             const std::vector<char>* dirty = nullptr, const SkipPair& skip = {});
 
-  /// Forgets the list and the rooms, so the next cover() searches everything. What a select() passes to its test
-  /// depends on what the list holds beyond the step's needs, hence on the rooms' history; after a restart, only on
-  /// the positions since (a resumed run and an uninterrupted one restart at the same frames and agree bit for bit).
-  void restart();
+  /// The rooms and the list. What a select() passes to its test depends on what the list holds beyond the step's
+  /// needs, hence on the rooms' history: a checkpoint keeps them, so a resumed run takes the same steps.
+  PairList state() const;
+  /// Takes the rooms and the list of state(); InputError when they do not fit this mesh.
+  void restore(const PairList& state);
 
   long long searches() const { return searches_; }  ///< traversals so far (partial ones too)
   /// A search is partial (only the pairs of vertices that left their room) while fewer than 1 in this many left;

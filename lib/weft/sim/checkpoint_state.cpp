@@ -14,11 +14,12 @@ cache::Checkpoint take_checkpoint(const World& world, const Stepper& stepper, in
   c.v = world.state().v;
   c.warm_start = world.warm_start();
   c.zones = world.sticky_zones().state();
+  c.pairs = world.pair_list();
   return c;
 }
 
 void restore_checkpoint(const cache::Checkpoint& c, World& world, Stepper& stepper) {
-  world.restore({c.x, c.v, c.time}, c.warm_start, c.zones);
+  world.restore({c.x, c.v, c.time}, c.warm_start, c.zones, c.pairs);
   stepper.set_dt(c.dt);
 }
 

@@ -214,7 +214,6 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
     if (!resumed && options.first_frame <= scene.frames.start) emit(scene.frames.start, 0.0, AdvanceReport{});
     for (int f = from + 1; f <= options.last_frame; ++f) {
       const Clock::time_point t0 = Clock::now();
-      world.begin_frame();
       const AdvanceReport a = stepper.advance_to(scene.frames.time_of(f), f, options.stop);
       result.substeps += a.substeps;
       if (a.is_interrupted) {  // the unfinished frame is dropped; the outputs end at the last complete one

@@ -32,8 +32,9 @@ class SelfContact {
 
   /// Intersecting triangle pairs at x (the exact audit), for the frame's quality check.
   int intersections(const Vec3s& x) const;
-  /// At a frame start: the pair list is searched afresh (PairCache::restart).
-  void restart() { cache_.restart(); }
+  /// The pair list and its rooms, for a checkpoint (PairCache::state), and back.
+  PairList pair_list() const { return cache_.state(); }
+  void restore_pair_list(const PairList& pairs) { cache_.restore(pairs); }
 
   /// Rounds of detection and merging before a step is given up (Bridson et al. iterate until none is left).
   static constexpr int kZoneRounds = 20;

@@ -88,19 +88,20 @@ World::World(const scene::Scene& scene)
   }
 }
 
-void World::restore(const State& state, const Vec3s& warm_start, const std::vector<Attachments>& zones) {
+void World::restore(const State& state, const Vec3s& warm_start, const std::vector<Attachments>& zones,
+                    const PairList& pairs) {
   const size_t n = system_.vertex_count;
   if (state.x.size() != n || state.v.size() != n || !(warm_start.empty() || warm_start.size() == n))
     throw InputError("the checkpoint holds " + std::to_string(state.x.size()) + " vertices, the scene " +
                      std::to_string(n));
+  if (self_contact_)
+    self_contact_->restore_pair_list(pairs);
+  else if (!pairs.room_centers.empty())
+    throw InputError("the checkpoint holds a cloth-cloth pair list, the scene has no self-collision");
   sticky_.restore(zones);
   state_ = state;
   warm_start_ = warm_start;
   forces_.elastic(state_.x, f_elastic_);  // as the last step left it: a function of the positions
-}
-
-void World::begin_frame() {
-  if (self_contact_) self_contact_->restart();
 }
 
 void World::prepare(double t0, double t1) {

@@ -57,11 +57,12 @@ class World {
   /// The damping solve's first guess for the next step (part of the state a checkpoint keeps), m/s.
   const Vec3s& warm_start() const { return warm_start_; }
   /// Puts the world in a checkpointed state: positions, velocities and time, the solve's first guess, the sticky
-  /// zones. InputError when the sizes do not fit this world.
-  void restore(const State& state, const Vec3s& warm_start, const std::vector<Attachments>& zones);
-  /// Called at every frame start: what carries over from frame to frame only as a speed-up starts afresh (the
-  /// cloth-cloth pair list), so a run resumed at a frame equals one that ran through it.
-  void begin_frame();
+  /// zones, the cloth-cloth pair list (empty without self-collision). InputError when the sizes do not fit this
+  /// world.
+  void restore(const State& state, const Vec3s& warm_start, const std::vector<Attachments>& zones,
+               const PairList& pairs);
+  /// The cloth-cloth pair list a checkpoint keeps (empty without self-collision).
+  PairList pair_list() const { return self_contact_ ? self_contact_->pair_list() : PairList(); }
   const model::ClothSystem& system() const { return system_; }
   /// Cloth-cloth contact, when the scene asks for it.
   const std::optional<SelfContact>& self_contact() const { return self_contact_; }
