@@ -70,38 +70,30 @@ DampingMatrix::DampingMatrix(const ClothSystem& s, bool has_hinges) : system_(s)
   flatten(rows, row_start_, row_);
   for (int i = 0; i < n; ++i) row_split_[i] += row_start_[i];
 
-  std::vector<std::vector<Contribution>> diagonal_terms(n), edge_terms(s.edges.size());
-  for (int t = 0; t < int(s.triangles.size()); ++t) {
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) {
-        const int va = s.triangles[t][a], vb = s.triangles[t][b];
-        if (va == vb) {
-          diagonal_terms[va].push_back({t, a, b});
-        } else if (auto it = edge_of.find({va, vb}); it != edge_of.end()) {
-          edge_terms[it->second].push_back({t, a, b});  // (vb, va) is its transpose
+  // Each element's corner pairs (a, b), sorted to the block they add to and flattened: the vertex's diagonal block
+  // when both corners are that vertex, else the link joining them ((vb, va) is its transpose).
+  const auto split = [&](int elements, int corners, const auto& vertex_of, std::vector<int>& diagonal_start,
+                         std::vector<Term>& diagonal, std::vector<int>& link_start, std::vector<Term>& link) {
+    std::vector<std::vector<Term>> on_diagonal(n), on_link(links.size());
+    for (int e = 0; e < elements; ++e)
+      for (int a = 0; a < corners; ++a)
+        for (int b = 0; b < corners; ++b) {
+          const int va = vertex_of(e, a), vb = vertex_of(e, b);
+          if (va == vb)
+            on_diagonal[va].push_back({e, a, b});
+          else if (auto it = edge_of.find({va, vb}); it != edge_of.end())
+            on_link[it->second].push_back({e, a, b});
         }
-      }
-    }
-  }
-  flatten(diagonal_terms, diagonal_terms_start_, diagonal_terms_);
-  flatten(edge_terms, edge_terms_start_, edge_terms_);
-  if (has_hinges) {
-    std::vector<std::vector<HingeContribution>> diagonal_hinges(n), link_hinges(links.size());
-    for (int h = 0; h < int(s.hinges.size()); ++h) {
-      for (int a = 0; a < 4; ++a) {
-        for (int b = 0; b < 4; ++b) {
-          const int va = s.hinges[h].v[a], vb = s.hinges[h].v[b];
-          if (va == vb) {
-            diagonal_hinges[va].push_back({h, a, b});
-          } else if (auto it = edge_of.find({va, vb}); it != edge_of.end()) {
-            link_hinges[it->second].push_back({h, a, b});  // (vb, va) is its transpose
-          }
-        }
-      }
-    }
-    flatten(diagonal_hinges, diagonal_hinge_start_, diagonal_hinge_terms_);
-    flatten(link_hinges, link_hinge_start_, link_hinge_terms_);
-  }
+    flatten(on_diagonal, diagonal_start, diagonal);
+    flatten(on_link, link_start, link);
+  };
+  split(
+      int(s.triangles.size()), 3, [&](int t, int a) { return s.triangles[t][a]; }, diagonal_terms_start_,
+      diagonal_terms_, edge_terms_start_, edge_terms_);
+  if (has_hinges)
+    split(
+        int(s.hinges.size()), 4, [&](int h, int a) { return s.hinges[h].v[a]; }, diagonal_hinge_start_,
+        diagonal_hinge_terms_, link_hinge_start_, link_hinge_terms_);
   diagonal_.assign(n, Mat3::Zero());
   edge_block_.assign(links.size(), Mat3::Zero());
 }
@@ -113,27 +105,27 @@ void DampingMatrix::assemble(const std::vector<Mat32>& deformation, double stiff
   // Hinge weight d + h c cos(theta/2) / 2: the damping of seed equation 3.20, and h times the Gauss-Newton part
   // c (d sin(theta/2) / d theta) u u^T of the stiffness of 3.19 (the curvature term c sin u' is left out: it is
   // indefinite, and small while hinges bend little in a step).
-  auto sum_hinges = [&](const std::vector<int>& start, const std::vector<HingeContribution>& terms, size_t k) {
+  auto sum_hinges = [&](const std::vector<int>& start, const std::vector<Term>& terms, size_t k) {
     Mat3 sum = Mat3::Zero();
     if (hinges == nullptr) return sum;
     for (int c = start[k]; c < start[k + 1]; ++c) {
-      const HingeContribution& q = terms[c];
-      const HingeModes& m = (*hinges)[q.hinge];
+      const Term& q = terms[c];
+      const HingeModes& m = (*hinges)[q.element];
       if (m.is_degenerate) continue;
-      const Hinge& h = s.hinges[q.hinge];
+      const Hinge& h = s.hinges[q.element];
       const double cos_half = std::sqrt(std::max(0.0, 1.0 - m.sin_half * m.sin_half));
       sum.noalias() += (h.damping + stiffness_time * 0.5 * h.stiffness * cos_half) * (m.u[q.a] * m.u[q.b].transpose());
     }
     return sum;
   };
-  auto sum_terms = [&](const std::vector<int>& start, const std::vector<Contribution>& terms, size_t k) {
+  auto sum_terms = [&](const std::vector<int>& start, const std::vector<Term>& terms, size_t k) {
     Mat3 sum = Mat3::Zero();
     for (int c = start[k]; c < start[k + 1]; ++c) {
-      const Contribution& q = terms[c];
-      const TriangleRest& t = s.tri_rest[q.triangle];
+      const Term& q = terms[c];
+      const TriangleRest& t = s.tri_rest[q.element];
       const Vec2 g1 = t.dm_inv.row(0).transpose(), g2 = t.dm_inv.row(1).transpose();
       const Vec2 g[3] = {-(g1 + g2), g1, g2};
-      const Mat32& f = deformation[q.triangle];
+      const Mat32& f = deformation[q.element];
       const Mat32 fk = (t.area * (t.damping + stiffness_time)) * (f * corner_stiffness(t, g[q.a], g[q.b]));
       sum.noalias() += fk * f.transpose();
     }
@@ -146,8 +138,8 @@ void DampingMatrix::assemble(const std::vector<Mat32>& deformation, double stiff
   });
   tbb::parallel_for(tbb::blocked_range<size_t>(0, edge_block_.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t k = r.begin(); k != r.end(); ++k)
-      edge_block_[k] = (k < s.edges.size() ? sum_terms(edge_terms_start_, edge_terms_, k) : Mat3(Mat3::Zero())) +
-                       sum_hinges(link_hinge_start_, link_hinge_terms_, k);
+      edge_block_[k] =
+          sum_terms(edge_terms_start_, edge_terms_, k) + sum_hinges(link_hinge_start_, link_hinge_terms_, k);
   });
 }
 

@@ -61,25 +61,22 @@ class DampingMatrix {
     int edge;
     bool is_first;  // this row's vertex is the edge's `a`: the block is D_ab, else its transpose
   };
-  struct Contribution {
-    int triangle;
-    int a, b;  // corners
-  };
-  struct HingeContribution {
-    int hinge;
-    int a, b;  // corners: the block gets u_a u_b^T
+  struct Term {
+    int element;  // a triangle, or a hinge
+    int a, b;     // its corners: the block gets the (a, b) part (for a hinge, u_a u_b^T)
   };
   const ClothSystem& system_;
   std::vector<int> row_start_;  // #V + 1
   std::vector<int> row_split_;  // #V, first neighbour of higher colour
   std::vector<std::vector<int>> colors_;
   std::vector<Neighbour> row_;
-  // Per vertex, then per edge: the (triangle, corner, corner) terms summed into its block, in triangle order.
+  // Per vertex, then per link (edges, then wing-tip pairs): the (triangle, corner, corner) terms summed into its
+  // block, in triangle order (a wing-tip link has none).
   std::vector<int> diagonal_terms_start_, edge_terms_start_;
-  std::vector<Contribution> diagonal_terms_, edge_terms_;
-  // Likewise the hinge terms, per vertex and per link (edges, then wing-tip pairs); empty without has_hinges.
+  std::vector<Term> diagonal_terms_, edge_terms_;
+  // Likewise the hinge terms; empty without has_hinges.
   std::vector<int> diagonal_hinge_start_, link_hinge_start_;
-  std::vector<HingeContribution> diagonal_hinge_terms_, link_hinge_terms_;
+  std::vector<Term> diagonal_hinge_terms_, link_hinge_terms_;
   std::vector<Mat3> diagonal_, edge_block_;  // edge_block_: one per link
 };
 
