@@ -155,7 +155,7 @@ TEST(IntersectionAudit, AFlatSheetHasNone) {
   s.triangles.resize(s.triangles.size() / 2);  // the horizontal sheet only
   const AuditReport r = audit_self_intersections(s.x, s.triangles);
   EXPECT_EQ(r.intersecting_pairs, 0);
-  EXPECT_GT(r.candidate_pairs, 0);  // neighbours' boxes overlap: the exact test did run
+  EXPECT_GT(r.candidate_pairs, 0);  // boxes of triangles a row apart touch: the exact test did run
 }
 
 TEST(IntersectionAudit, SameAnswerAtAnyThreadCount) {

@@ -211,6 +211,33 @@ TEST(MeshBvh, DirtyPairsAreThePairsWithADirtyVertex) {
   expect_same(bvh.pairs(kAll, kAll, &dirty), vf, ee);
 }
 
+TEST(MeshBvh, RefittingAFewVerticesEqualsRefittingAll) {
+  // New boxes for a few vertices, far from where they were: the pairs are those of a tree refit to all the boxes.
+  const Crumpled rest(9, 0.0), moved(9, 0.08);
+  const double pad = 0.02;
+  MeshBvh few(rest.t, rest.x), all(rest.t, rest.x);
+  few.refit(rest.x, pad);
+  Vec3s x = rest.x;
+  std::vector<int> vertices;
+  std::vector<Box3> boxes;
+  for (int v : {0, 12, 45, 46, 99}) {
+    x[v] = moved.x[v] + Vec3(0.0, 0.3, 0.0);  // lifted onto the other side of the sheet's neighbours
+    vertices.push_back(v);
+    boxes.push_back(box_of(x, {v}, pad));
+  }
+  few.refit(vertices, boxes);
+  all.refit(x, pad);
+  std::set<std::pair<int, int>> vf, ee;
+  all_pairs(x, x, rest.t, all.edges(), pad, vf, ee);
+  const FeaturePairs by_all = all.pairs(kAll, kAll);
+  expect_same(by_all, vf, ee);
+  expect_same(few.pairs(kAll, kAll), vf, ee);
+  // And what changed shows in the pairs: the lifted vertices' flat neighbours are no longer near them.
+  MeshBvh flat(rest.t, rest.x);
+  flat.refit(rest.x, pad);
+  EXPECT_NE(flat.pairs(kAll, kAll).vertex_face, by_all.vertex_face);
+}
+
 TEST(MeshBvh, TheNarrowTestDecidesAndTheOrderIsFixed) {
   const Crumpled rest(4, 0.0), moved(4, 0.08);
   MeshBvh bvh(rest.t, rest.x);

@@ -48,7 +48,7 @@ void Bvh::query(const Box3& box, std::vector<int>& out) const {
   }
 }
 
-std::vector<std::pair<int, int>> Bvh::overlapping_pairs() const {
+std::vector<std::pair<int, int>> Bvh::overlapping_pairs(const std::function<bool(int, int)>& keep) const {
   if (nodes_.empty()) return {};
   const std::vector<std::pair<int, int>> tasks = traversal_tasks(nodes_);  // each task's pairs to its own list
   std::vector<std::vector<std::pair<int, int>>> found(tasks.size());
@@ -56,8 +56,8 @@ std::vector<std::pair<int, int>> Bvh::overlapping_pairs() const {
     run_task(
         nodes_, tasks[t], [](int, int) { return false; },
         [&](int i, int j) {
-          if (boxes_[order_[i]].intersects(boxes_[order_[j]]))
-            found[t].emplace_back(std::min(order_[i], order_[j]), std::max(order_[i], order_[j]));
+          const int f = std::min(order_[i], order_[j]), g = std::max(order_[i], order_[j]);
+          if (boxes_[f].intersects(boxes_[g]) && (!keep || keep(f, g))) found[t].emplace_back(f, g);
         });
   });
   std::vector<std::pair<int, int>> out;

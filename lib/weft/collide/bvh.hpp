@@ -2,6 +2,7 @@
 // A bounding volume hierarchy of axis-aligned boxes (over triangles, edges or swept primitives) (Bridson, Fedkiw,
 // Anderson 2002, Sec. 5), built by median splits, and its self-overlap traversal: the broad phase of the audit and of
 // self-collision.
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -17,9 +18,9 @@ class Bvh {
   /// Boxes of `triangles` over `x`, each grown by `pad` (m) on every side.
   Bvh(const Vec3s& x, const Tris& triangles, double pad);
 
-  /// Every pair (f, g), f < g, of items whose boxes overlap, sorted. The traversal runs in parallel; the
-  /// result does not depend on the thread count.
-  std::vector<std::pair<int, int>> overlapping_pairs() const;
+  /// Every pair (f, g), f < g, of items whose boxes overlap and that `keep` (if given; called concurrently, so it
+  /// must be pure) accepts, sorted. The traversal runs in parallel; the result does not depend on the thread count.
+  std::vector<std::pair<int, int>> overlapping_pairs(const std::function<bool(int, int)>& keep = {}) const;
 
   /// Items whose boxes overlap `box`, appended to `out` in tree order (deterministic).
   void query(const Box3& box, std::vector<int>& out) const;

@@ -167,6 +167,7 @@ bool inclusion_ccd(const std::array<Vec3, 4>& t0, const std::array<Vec3, 4>& t1,
     }
   }
   if (queue.empty()) return false;
+  if (!toi) return true;  // a contact stands (or the budget ran out): the answer, without its time
   const double standing_t_width = queue.back().range[kT][1] - queue.back().range[kT][0];
 
   // Time of impact: every contact lies in a box of `queue`. Refine them earliest t first: the earliest box's t is

@@ -1,5 +1,7 @@
 #include "weft/collide/collision_impulses.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <array>
 #include <cmath>
 
@@ -67,23 +69,46 @@ int apply_collision_impulses(const MeshBvh& bvh, const StepCollisions& found, co
                              double dt, Vec3s& v, std::vector<char>& changed, Vec3s& pressed) {
   const Tris& triangles = bvh.triangles();
   const std::vector<Edge>& edges = bvh.edges();
-  int applied = 0;
-  const auto resolve = [&](const std::array<int, 4>& q, bool is_vertex_face) {
+  struct Pair {
+    std::array<int, 4> q;
+    bool is_vertex_face;
+    bool has_contact;
     Contact c;
-    if (!contact_at_impact(x, v, dt, q, is_vertex_face, c)) return;
+  };
+  std::vector<Pair> pairs;
+  pairs.reserve(found.vertex_face.size() + found.edge_edge.size());
+  for (const auto& [p, f] : found.vertex_face)
+    pairs.push_back({{p, triangles[f][0], triangles[f][1], triangles[f][2]}, true, false, {}});
+  for (const auto& [i, j] : found.edge_edge)
+    pairs.push_back({{edges[i][0], edges[i][1], edges[j][0], edges[j][1]}, false, false, {}});
+  // The impulses go one pair after the other (Gauss-Seidel), each seeing the velocities the earlier ones left. The
+  // contacts (a CCD each) are found in parallel from the velocities as given, and found again, in order, only for a
+  // pair that an earlier impulse has moved: the same result as finding each in turn.
+  tbb::parallel_for(size_t(0), pairs.size(), [&](size_t k) {
+    Pair& p = pairs[k];
+    p.has_contact = contact_at_impact(x, v, dt, p.q, p.is_vertex_face, p.c);
+  });
+  std::vector<char> moved(v.size(), 0);
+  int applied = 0;
+  for (Pair& p : pairs) {
+    const std::array<int, 4>& q = p.q;
+    if (moved[q[0]] || moved[q[1]] || moved[q[2]] || moved[q[3]])
+      p.has_contact = contact_at_impact(x, v, dt, q, p.is_vertex_face, p.c);
+    if (!p.has_contact) continue;
+    const Contact& c = p.c;
     const PairMotion m = pair_motion(c.frame, mass, held, v);
     // The normal velocity that ends the step at the separation, to first order in the motion.
     const double wanted = (settings.separation - c.gap0) / dt;
-    if (m.weight <= 0.0 || m.rel_n >= wanted) return;
+    if (m.weight <= 0.0 || m.rel_n >= wanted) continue;
     const double push = wanted - m.rel_n;
     apply_pair_change(c.frame, m, push, push, settings.friction, v, changed);
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < 4; ++k) {
+      moved[q[k]] = 1;
       if (m.inv_mass[k] > 0.0 && c.frame.alpha[k] != 0.0 && pressed[q[k]] == Vec3::Zero())
         pressed[q[k]] = c.frame.alpha[k] > 0.0 ? c.frame.normal : Vec3(-c.frame.normal);
+    }
     ++applied;
-  };
-  for (const auto& [p, f] : found.vertex_face) resolve({p, triangles[f][0], triangles[f][1], triangles[f][2]}, true);
-  for (const auto& [i, j] : found.edge_edge) resolve({edges[i][0], edges[i][1], edges[j][0], edges[j][1]}, false);
+  }
   return applied;
 }
 

@@ -1,6 +1,6 @@
 #include "weft/collide/intersection_audit.hpp"
 
-#include <tbb/parallel_for.h>
+#include <atomic>
 
 #include "weft/collide/bvh.hpp"
 #include "weft/collide/triangle_intersection.hpp"
@@ -19,19 +19,19 @@ bool share_vertex(const Tri& a, const Tri& b) {
 
 AuditReport audit_self_intersections(const Vec3s& x, const Tris& triangles) {
   // Touching counts as intersecting, so the boxes need no padding beyond exact contact; a zero pad keeps it exact.
+  // Neighbours sharing a vertex always touch there and are not tested; the others go to the exact test during the
+  // traversal, so only the hits are kept.
   const Bvh bvh(x, triangles, 0.0);
-  const std::vector<std::pair<int, int>> candidates = bvh.overlapping_pairs();
-  std::vector<char> hit(candidates.size(), 0);
-  tbb::parallel_for(size_t(0), candidates.size(), [&](size_t k) {
-    const Tri& a = triangles[candidates[k].first];
-    const Tri& b = triangles[candidates[k].second];
-    if (share_vertex(a, b)) return;
-    hit[k] = triangles_intersect(x[a[0]], x[a[1]], x[a[2]], x[b[0]], x[b[1]], x[b[2]]);
-  });
+  std::atomic<long long> candidates{0};
   AuditReport report;
-  report.candidate_pairs = static_cast<long long>(candidates.size());
-  for (size_t k = 0; k < candidates.size(); ++k)
-    if (hit[k]) report.pairs.push_back(candidates[k]);
+  report.pairs = bvh.overlapping_pairs([&](int f, int g) {
+    const Tri& a = triangles[f];
+    const Tri& b = triangles[g];
+    if (share_vertex(a, b)) return false;
+    ++candidates;
+    return triangles_intersect(x[a[0]], x[a[1]], x[a[2]], x[b[0]], x[b[1]], x[b[2]]);
+  });
+  report.candidate_pairs = candidates;
   report.intersecting_pairs = static_cast<int>(report.pairs.size());
   return report;
 }

@@ -11,7 +11,7 @@ namespace weft::collide {
 struct AuditReport {
   int intersecting_pairs = 0;              ///< triangle pairs that share a point but no vertex
   std::vector<std::pair<int, int>> pairs;  ///< those pairs (f < g), sorted
-  long long candidate_pairs = 0;           ///< box-overlapping pairs the exact test saw
+  long long candidate_pairs = 0;           ///< box-overlapping pairs sharing no vertex: those the exact test saw
 };
 
 /// Audits triangles (#F, of all cloths together, so cloth-cloth crossings count too) at positions x. Pairs that

@@ -13,6 +13,19 @@ bool shares_vertex(const Edge& a, const Edge& b) {
 
 bool has_vertex(const Tri& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
 
+// Per item, the vertices it holds, as CSR lists per vertex: start (#V + 1) and the items.
+template <class Items>
+void incidence(const Items& items, int vertex_count, std::vector<int>& start, std::vector<int>& of) {
+  start.assign(vertex_count + 1, 0);
+  for (const auto& item : items)
+    for (int v : item) ++start[v + 1];
+  for (int v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+  of.resize(start.back());
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (int k = 0; k < static_cast<int>(items.size()); ++k)
+    for (int v : items[k]) of[next[v]++] = k;
+}
+
 }  // namespace
 
 std::vector<Edge> unique_edges(const Tris& triangles) {
@@ -55,6 +68,9 @@ MeshBvh::MeshBvh(Tris triangles, const Vec3s& x) : triangles_(std::move(triangle
       edge_taken[e] = 1;
     }
   }
+  const int vertex_count = static_cast<int>(x.size());
+  incidence(edges_, vertex_count, vertex_edge_start_, vertex_edges_);
+  incidence(slot_triangles_, vertex_count, vertex_slot_start_, vertex_slots_);
   vertex_box_.resize(x.size());
   edge_box_.resize(edges_.size());
   triangle_box_.resize(n);
@@ -77,6 +93,23 @@ void MeshBvh::refit(std::vector<Box3> vertex_boxes) {
   refit_nodes();
 }
 
+void MeshBvh::refit(const std::vector<int>& vertices, const std::vector<Box3>& boxes) {
+  for (size_t k = 0; k < vertices.size(); ++k) vertex_box_[vertices[k]] = boxes[k];
+  std::vector<char> changed(slot_triangles_.size(), 0);
+  for (int v : vertices) {
+    for (int k = vertex_edge_start_[v]; k < vertex_edge_start_[v + 1]; ++k) {
+      const Edge& e = edges_[vertex_edges_[k]];
+      edge_box_[vertex_edges_[k]] = vertex_box_[e[0]].merged(vertex_box_[e[1]]);
+    }
+    for (int k = vertex_slot_start_[v]; k < vertex_slot_start_[v + 1]; ++k) {
+      const Tri& t = slot_triangles_[vertex_slots_[k]];
+      triangle_box_[vertex_slots_[k]] = vertex_box_[t[0]].merged(vertex_box_[t[1]]).merged(vertex_box_[t[2]]);
+      changed[vertex_slots_[k]] = 1;
+    }
+  }
+  fit_boxes(triangle_box_, changed, nodes_);
+}
+
 void MeshBvh::refit_nodes() {
   for (size_t e = 0; e < edges_.size(); ++e) edge_box_[e] = vertex_box_[edges_[e][0]].merged(vertex_box_[edges_[e][1]]);
   for (size_t f = 0; f < slot_triangles_.size(); ++f) {
@@ -96,41 +129,43 @@ struct MeshBvh::Visit {
   const std::vector<char>& slot_dirty;    // per slot: holds a dirty vertex (with vertex_dirty)
   FeaturePairs out;
 
-  bool is_dirty(std::initializer_list<int> vertices) const {
-    if (!vertex_dirty) return true;
-    for (int v : vertices)
-      if ((*vertex_dirty)[v]) return true;
-    return false;
-  }
+  // With dirty vertices: whether a vertex, a slot's triangle or an edge holds one (always true without).
+  bool is_dirty_vertex(int v) const { return !vertex_dirty || (*vertex_dirty)[v]; }
+  bool is_dirty_slot(int f) const { return !vertex_dirty || slot_dirty[f]; }
+  bool is_dirty_edge(const Edge& e) const { return is_dirty_vertex(e[0]) || is_dirty_vertex(e[1]); }
 
   void vertex_against(int p, int f) {
-    if (p < 0 || has_vertex(bvh.slot_triangles_[f], p) || !bvh.vertex_box_[p].intersects(bvh.triangle_box_[f])) return;
-    const Tri& t = bvh.slot_triangles_[f];
-    if (!is_dirty({p, t[0], t[1], t[2]})) return;
+    if (p < 0 || !(is_dirty_vertex(p) || is_dirty_slot(f)) || has_vertex(bvh.slot_triangles_[f], p) ||
+        !bvh.vertex_box_[p].intersects(bvh.triangle_box_[f]))
+      return;
     ++out.vertex_face_candidates;
     if (vertex_face(p, bvh.order_[f])) out.vertex_face.emplace_back(p, bvh.order_[f]);
   }
 
   void triangles(int f, int g) {
-    if (vertex_dirty && !slot_dirty[f] && !slot_dirty[g]) return;
+    const bool f_dirty = is_dirty_slot(f), g_dirty = is_dirty_slot(g);
+    if (!f_dirty && !g_dirty) return;
     if (!bvh.triangle_box_[f].intersects(bvh.triangle_box_[g])) return;
     for (int p : bvh.owned_vertices_[f]) vertex_against(p, g);
     for (int p : bvh.owned_vertices_[g]) vertex_against(p, f);
-    // Only edges whose boxes reach the other triangle can meet its edges.
+    // Only edges whose boxes reach the other triangle can meet its edges; against a clean triangle, only dirty ones.
     int near_f[3], near_g[3], nf = 0, ng = 0;
     for (int a : bvh.owned_edges_[f])
-      if (a >= 0 && bvh.edge_box_[a].intersects(bvh.triangle_box_[g])) near_f[nf++] = a;
+      if (a >= 0 && (g_dirty || is_dirty_edge(bvh.edges_[a])) && bvh.edge_box_[a].intersects(bvh.triangle_box_[g]))
+        near_f[nf++] = a;
     if (nf == 0) return;
     for (int b : bvh.owned_edges_[g])
-      if (b >= 0 && bvh.edge_box_[b].intersects(bvh.triangle_box_[f])) near_g[ng++] = b;
+      if (b >= 0 && (f_dirty || is_dirty_edge(bvh.edges_[b])) && bvh.edge_box_[b].intersects(bvh.triangle_box_[f]))
+        near_g[ng++] = b;
     for (int ia = 0; ia < nf; ++ia) {
       const int a = near_f[ia];
       const Edge& ea = bvh.edges_[a];
+      const bool a_dirty = is_dirty_edge(ea);
       for (int ib = 0; ib < ng; ++ib) {
         const int b = near_g[ib];
         const Edge& eb = bvh.edges_[b];
-        if (shares_vertex(ea, eb) || !bvh.edge_box_[a].intersects(bvh.edge_box_[b])) continue;
-        if (!is_dirty({ea[0], ea[1], eb[0], eb[1]})) continue;
+        if (!(a_dirty || is_dirty_edge(eb)) || shares_vertex(ea, eb) || !bvh.edge_box_[a].intersects(bvh.edge_box_[b]))
+          continue;
         ++out.edge_edge_candidates;
         if (edge_edge(std::min(a, b), std::max(a, b))) out.edge_edge.emplace_back(std::min(a, b), std::max(a, b));
       }

@@ -46,6 +46,9 @@ class MeshBvh {
   void refit(const Vec3s& x0, const Vec3s& x1, double pad);
   /// Given boxes, one per vertex.
   void refit(std::vector<Box3> vertex_boxes);
+  /// New boxes for a few vertices only (`boxes[k]` for vertex `vertices[k]`): they cost their edges and triangles
+  /// and the node boxes, not every primitive.
+  void refit(const std::vector<int>& vertices, const std::vector<Box3>& boxes);
 
   /// Every vertex-face and edge-edge pair sharing no vertex whose boxes overlap and that passes its test; with
   /// `dirty` (#V), only those with a dirty vertex, found by one query per triangle that holds one. The traversal runs
@@ -70,6 +73,8 @@ class MeshBvh {
   // Per vertex and per edge:
   std::vector<Box3> vertex_box_, edge_box_;
   std::vector<TreeNode> nodes_;  ///< pre-order: a child's index is larger than its parent's
+  // Per vertex, the edges and the slots that hold it: CSR offsets, then the indices.
+  std::vector<int> vertex_edge_start_, vertex_edges_, vertex_slot_start_, vertex_slots_;
 };
 
 }  // namespace weft::collide

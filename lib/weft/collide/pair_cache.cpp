@@ -60,6 +60,7 @@ void PairCache::restore(const PairList& s) {
   if (!fits) throw InputError("the checkpoint's cloth-cloth pair list does not fit the scene's cloths");
   room_.clear();
   for (size_t i = 0; i < s.room_centers.size(); ++i) room_.push_back({s.room_centers[i], s.room_radii[i]});
+  if (!room_.empty()) fit_rooms();  // a later search of a few vertices takes the others' boxes from the tree
   now_.assign(room_.size(), Box3());
   entries_.clear();
   dead_ = 0;
@@ -121,16 +122,35 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
   search(nullptr);
 }
 
+Box3 PairCache::room_box(size_t i) const {
+  return Box3(room_[i].center.array() - room_[i].radius, room_[i].center.array() + room_[i].radius);
+}
+
+void PairCache::fit_rooms() {
+  std::vector<Box3> boxes(room_.size());
+  for (size_t i = 0; i < room_.size(); ++i) boxes[i] = room_box(i);
+  bvh_.refit(std::move(boxes));
+}
+
 void PairCache::search(const std::vector<char>* left) {
   // The tree over the rooms' boxes proposes; the rooms themselves decide. While each vertex's path stays in its
   // room shrunk by the pad, every point of a triangle or an edge stays within the largest room radius of its
   // vertices (less the pad) of the same point of the primitive spanned by the rooms' centres (a point of a
   // primitive is a convex combination of its vertices). So two primitives come within twice the pad only if
   // those spanned by the centres come within the sum of those radii.
-  std::vector<Box3> boxes(room_.size());
-  for (size_t i = 0; i < room_.size(); ++i)
-    boxes[i] = Box3(room_[i].center.array() - room_[i].radius, room_[i].center.array() + room_[i].radius);
-  bvh_.refit(std::move(boxes));
+  // The tree holds the rooms' boxes; only those of the vertices that left have changed.
+  if (left) {
+    std::vector<int> moved;
+    std::vector<Box3> boxes;
+    for (size_t i = 0; i < room_.size(); ++i)
+      if ((*left)[i]) {
+        moved.push_back(static_cast<int>(i));
+        boxes.push_back(room_box(i));
+      }
+    bvh_.refit(moved, boxes);
+  } else {
+    fit_rooms();
+  }
   const Tris& triangles = bvh_.triangles();
   const std::vector<Edge>& edges = bvh_.edges();
   const auto c = [&](int v) -> const Vec3& { return room_[v].center; };

@@ -76,6 +76,8 @@ class PairCache {
     Vec3 center;  ///< m, relative to the mean motion
     double radius;
   };
+  Box3 room_box(size_t vertex) const;
+  void fit_rooms();  ///< the tree's boxes to every room's
   void search(const std::vector<char>* left);
   void add(const FeaturePairs& found);
   void compact();

@@ -38,11 +38,27 @@ std::vector<Pair> close_pairs(PairCache& cache, const Vec3s& x, double h) {
   const auto edge_points = [&](int i, int j) {
     return closest_points_on_segments(x[edges[i][0]], x[edges[i][1]], x[edges[j][0]], x[edges[j][1]]);
   };
+  // The select's boxes hold the whole step; the boxes at x, a cheaper test than the closest points, drop most of
+  // what they let through.
+  const auto box = [&](std::initializer_list<int> vertices) {
+    Box3 b;
+    for (int v : vertices) b.extend(x[v]);
+    return b;
+  };
+  const auto apart = [&](const Box3& a, const Box3& b) {
+    return ((a.min().array() - h) > b.max().array()).any() || ((b.min().array() - h) > a.max().array()).any();
+  };
   const FeaturePairs found = cache.select(
-      nullptr, {}, [&](int p, int f) { return (x[p] - face_point(p, f).point).norm() < h; },
+      nullptr, {},
+      [&](int p, int f) {
+        const Tri& t = triangles[f];
+        return !apart(box({p}), box({t[0], t[1], t[2]})) && (x[p] - face_point(p, f).point).norm() < h;
+      },
       [&](int i, int j) {
+        const Edge &a = edges[i], &b = edges[j];
+        if (apart(box({a[0], a[1]}), box({b[0], b[1]}))) return false;
         const SegmentPoints s = edge_points(i, j);
-        return is_interior(s) && segment_gap(x, edges[i], edges[j], s).norm() < h;
+        return is_interior(s) && segment_gap(x, a, b, s).norm() < h;
       });
   std::vector<Pair> pairs;
   for (const auto& [p, f] : found.vertex_face) {

@@ -55,6 +55,22 @@ void fit_boxes(const std::vector<Box3>& by_position, std::vector<TreeNode>& node
   }
 }
 
+void fit_boxes(const std::vector<Box3>& by_position, const std::vector<char>& changed, std::vector<TreeNode>& nodes) {
+  std::vector<char> is_stale(nodes.size(), 0);
+  for (int i = static_cast<int>(nodes.size()) - 1; i >= 0; --i) {
+    TreeNode& n = nodes[i];
+    if (n.left >= 0) {
+      if (!(is_stale[i] = is_stale[n.left] || is_stale[n.right])) continue;
+      n.box = nodes[n.left].box.merged(nodes[n.right].box);
+      continue;
+    }
+    for (int k = n.first; k < n.first + n.count; ++k) is_stale[i] = is_stale[i] || changed[k];
+    if (!is_stale[i]) continue;
+    n.box = Box3();
+    for (int k = n.first; k < n.first + n.count; ++k) n.box.extend(by_position[k]);
+  }
+}
+
 std::vector<std::pair<int, int>> traversal_tasks(const std::vector<TreeNode>& nodes) {
   std::vector<std::pair<int, int>> tasks;
   if (nodes.empty()) return tasks;

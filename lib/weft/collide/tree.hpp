@@ -21,6 +21,8 @@ std::vector<TreeNode> build_tree(const std::vector<Vec3>& centroids, int leaf_si
 
 /// Node boxes from the box of the item at each tree position, children first.
 void fit_boxes(const std::vector<Box3>& by_position, std::vector<TreeNode>& nodes);
+/// The same for the nodes above the tree positions flagged in `changed` only; the others keep their boxes.
+void fit_boxes(const std::vector<Box3>& by_position, const std::vector<char>& changed, std::vector<TreeNode>& nodes);
 
 /// A self-traversal cut a few levels down into independent tasks: (a, b) for the pairs between two subtrees, (a, a)
 /// for the pairs within one. Their union is every pair of the tree, each once.
