@@ -125,46 +125,106 @@ struct MeshBvh::Visit {
   const MeshBvh& bvh;
   const PairTest& vertex_face;
   const PairTest& edge_edge;
-  const std::vector<char>* vertex_dirty;  // null: every pair; else only pairs with a dirty vertex
-  const std::vector<char>& slot_dirty;    // per slot: holds a dirty vertex (with vertex_dirty)
   FeaturePairs out;
 
-  // With dirty vertices: whether a vertex, a slot's triangle or an edge holds one (always true without).
-  bool is_dirty_vertex(int v) const { return !vertex_dirty || (*vertex_dirty)[v]; }
-  bool is_dirty_slot(int f) const { return !vertex_dirty || slot_dirty[f]; }
-  bool is_dirty_edge(const Edge& e) const { return is_dirty_vertex(e[0]) || is_dirty_vertex(e[1]); }
-
   void vertex_against(int p, int f) {
-    if (p < 0 || !(is_dirty_vertex(p) || is_dirty_slot(f)) || has_vertex(bvh.slot_triangles_[f], p) ||
-        !bvh.vertex_box_[p].intersects(bvh.triangle_box_[f]))
-      return;
+    if (p < 0 || has_vertex(bvh.slot_triangles_[f], p) || !bvh.vertex_box_[p].intersects(bvh.triangle_box_[f])) return;
     ++out.vertex_face_candidates;
     if (vertex_face(p, bvh.order_[f])) out.vertex_face.emplace_back(p, bvh.order_[f]);
   }
 
   void triangles(int f, int g) {
-    const bool f_dirty = is_dirty_slot(f), g_dirty = is_dirty_slot(g);
-    if (!f_dirty && !g_dirty) return;
     if (!bvh.triangle_box_[f].intersects(bvh.triangle_box_[g])) return;
     for (int p : bvh.owned_vertices_[f]) vertex_against(p, g);
     for (int p : bvh.owned_vertices_[g]) vertex_against(p, f);
-    // Only edges whose boxes reach the other triangle can meet its edges; against a clean triangle, only dirty ones.
+    // Only edges whose boxes reach the other triangle can meet its edges.
     int near_f[3], near_g[3], nf = 0, ng = 0;
     for (int a : bvh.owned_edges_[f])
-      if (a >= 0 && (g_dirty || is_dirty_edge(bvh.edges_[a])) && bvh.edge_box_[a].intersects(bvh.triangle_box_[g]))
-        near_f[nf++] = a;
+      if (a >= 0 && bvh.edge_box_[a].intersects(bvh.triangle_box_[g])) near_f[nf++] = a;
     if (nf == 0) return;
     for (int b : bvh.owned_edges_[g])
-      if (b >= 0 && (f_dirty || is_dirty_edge(bvh.edges_[b])) && bvh.edge_box_[b].intersects(bvh.triangle_box_[f]))
-        near_g[ng++] = b;
+      if (b >= 0 && bvh.edge_box_[b].intersects(bvh.triangle_box_[f])) near_g[ng++] = b;
     for (int ia = 0; ia < nf; ++ia) {
       const int a = near_f[ia];
       const Edge& ea = bvh.edges_[a];
-      const bool a_dirty = is_dirty_edge(ea);
       for (int ib = 0; ib < ng; ++ib) {
         const int b = near_g[ib];
         const Edge& eb = bvh.edges_[b];
-        if (!(a_dirty || is_dirty_edge(eb)) || shares_vertex(ea, eb) || !bvh.edge_box_[a].intersects(bvh.edge_box_[b]))
+        if (shares_vertex(ea, eb) || !bvh.edge_box_[a].intersects(bvh.edge_box_[b])) continue;
+        ++out.edge_edge_candidates;
+        if (edge_edge(std::min(a, b), std::max(a, b))) out.edge_edge.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+  }
+};
+
+// The pairs with a dirty vertex, by one query per dirty vertex v with the box of the triangles around it: v's
+// features (v itself, the triangles and the edges that hold it) against the features of each triangle found (the
+// triangle itself, and the vertices and edges it owns, so each feature comes once). A pair is taken only in the
+// query of its smallest dirty vertex: each once, and a few dirty vertices cost their own queries, not a traversal.
+struct MeshBvh::VertexQuery {
+  const MeshBvh& bvh;
+  const PairTest& vertex_face;
+  const PairTest& edge_edge;
+  const std::vector<char>& dirty;
+  FeaturePairs out;
+
+  // Whether v is the smallest dirty vertex of the pair's four.
+  bool is_first(int v, int a, int b, int c, int d) const {
+    for (int u : {a, b, c, d})
+      if (u < v && dirty[u]) return false;
+    return true;
+  }
+
+  void run(int v, std::vector<int>& stack) {
+    const int* slots = bvh.vertex_slots_.data() + bvh.vertex_slot_start_[v];
+    const int slot_count = bvh.vertex_slot_start_[v + 1] - bvh.vertex_slot_start_[v];
+    const int* edges = bvh.vertex_edges_.data() + bvh.vertex_edge_start_[v];
+    const int edge_count = bvh.vertex_edge_start_[v + 1] - bvh.vertex_edge_start_[v];
+    Box3 reach = bvh.vertex_box_[v];
+    for (int k = 0; k < slot_count; ++k) reach.extend(bvh.triangle_box_[slots[k]]);
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+      const TreeNode& node = bvh.nodes_[stack.back()];
+      stack.pop_back();
+      if (!node.box.intersects(reach)) continue;
+      if (node.left >= 0) {
+        stack.push_back(node.right);
+        stack.push_back(node.left);
+        continue;
+      }
+      for (int g = node.first; g < node.first + node.count; ++g)
+        if (bvh.triangle_box_[g].intersects(reach)) against(v, g, reach, slots, slot_count, edges, edge_count);
+    }
+  }
+
+  void against(int v, int g, const Box3& reach, const int* slots, int slot_count, const int* edges, int edge_count) {
+    const Tri& tg = bvh.slot_triangles_[g];
+    const Box3& box_g = bvh.triangle_box_[g];
+    if (!has_vertex(tg, v) && bvh.vertex_box_[v].intersects(box_g) && is_first(v, v, tg[0], tg[1], tg[2])) {
+      ++out.vertex_face_candidates;
+      if (vertex_face(v, bvh.order_[g])) out.vertex_face.emplace_back(v, bvh.order_[g]);
+    }
+    for (int p : bvh.owned_vertices_[g]) {
+      if (p < 0 || !bvh.vertex_box_[p].intersects(reach)) continue;
+      for (int k = 0; k < slot_count; ++k) {
+        const int f = slots[k];
+        const Tri& tf = bvh.slot_triangles_[f];
+        if (has_vertex(tf, p) || !bvh.vertex_box_[p].intersects(bvh.triangle_box_[f]) ||
+            !is_first(v, p, tf[0], tf[1], tf[2]))
+          continue;
+        ++out.vertex_face_candidates;
+        if (vertex_face(p, bvh.order_[f])) out.vertex_face.emplace_back(p, bvh.order_[f]);
+      }
+    }
+    for (int b : bvh.owned_edges_[g]) {
+      if (b < 0) continue;
+      const Edge& eb = bvh.edges_[b];
+      const Box3& box_b = bvh.edge_box_[b];
+      for (int k = 0; k < edge_count; ++k) {
+        const int a = edges[k];
+        const Edge& ea = bvh.edges_[a];
+        if (shares_vertex(ea, eb) || !bvh.edge_box_[a].intersects(box_b) || !is_first(v, ea[0], ea[1], eb[0], eb[1]))
           continue;
         ++out.edge_edge_candidates;
         if (edge_edge(std::min(a, b), std::max(a, b))) out.edge_edge.emplace_back(std::min(a, b), std::max(a, b));
@@ -176,56 +236,31 @@ struct MeshBvh::Visit {
 FeaturePairs MeshBvh::pairs(const PairTest& vertex_face, const PairTest& edge_edge,
                             const std::vector<char>* dirty) const {
   if (nodes_.empty()) return {};
-  const size_t n = slot_triangles_.size();
-  std::vector<char> slot_dirty;
-  const auto merged = [](const std::vector<Visit>& visits) {
+  const auto merged = [](const auto& parts) {  // in the parts' fixed order: the same at any thread count
     FeaturePairs all;
-    for (const Visit& v : visits) {
-      all.vertex_face.insert(all.vertex_face.end(), v.out.vertex_face.begin(), v.out.vertex_face.end());
-      all.edge_edge.insert(all.edge_edge.end(), v.out.edge_edge.begin(), v.out.edge_edge.end());
-      all.vertex_face_candidates += v.out.vertex_face_candidates;
-      all.edge_edge_candidates += v.out.edge_edge_candidates;
+    for (const auto& part : parts) {
+      all.vertex_face.insert(all.vertex_face.end(), part.out.vertex_face.begin(), part.out.vertex_face.end());
+      all.edge_edge.insert(all.edge_edge.end(), part.out.edge_edge.begin(), part.out.edge_edge.end());
+      all.vertex_face_candidates += part.out.vertex_face_candidates;
+      all.edge_edge_candidates += part.out.edge_edge_candidates;
     }
     return all;
   };
   if (dirty) {
-    // A query per triangle with a dirty vertex: every pair with a dirty vertex lies between a dirty triangle and
-    // another (the one owning it, and the triangle or edge it meets), visited once: from the smaller slot when both
-    // are dirty. A few dirty vertices cost their own queries, not a traversal of the whole tree.
-    slot_dirty.resize(n);
     std::vector<int> queries;
-    for (size_t k = 0; k < n; ++k) {
-      const Tri& t = slot_triangles_[k];
-      slot_dirty[k] = (*dirty)[t[0]] || (*dirty)[t[1]] || (*dirty)[t[2]];
-      if (slot_dirty[k]) queries.push_back(static_cast<int>(k));
-    }
-    constexpr size_t kChunk = 32;  // queries per task, fixed so the result's order is the same at any thread count
-    std::vector<Visit> visits((queries.size() + kChunk - 1) / kChunk,
-                              Visit{*this, vertex_face, edge_edge, dirty, slot_dirty, {}});
-    tbb::parallel_for(size_t(0), visits.size(), [&](size_t c) {
+    for (int v = 0; v < vertex_count(); ++v)
+      if ((*dirty)[v]) queries.push_back(v);
+    constexpr size_t kChunk = 16;  // queries per task, fixed
+    std::vector<VertexQuery> runs((queries.size() + kChunk - 1) / kChunk,
+                                  VertexQuery{*this, vertex_face, edge_edge, *dirty, {}});
+    tbb::parallel_for(size_t(0), runs.size(), [&](size_t c) {
       std::vector<int> stack;
-      for (size_t q = c * kChunk; q < std::min(queries.size(), (c + 1) * kChunk); ++q) {
-        const int f = queries[q];
-        const Box3& box = triangle_box_[f];
-        stack.assign(1, 0);
-        while (!stack.empty()) {
-          const TreeNode& node = nodes_[stack.back()];
-          stack.pop_back();
-          if (!node.box.intersects(box)) continue;
-          if (node.left >= 0) {
-            stack.push_back(node.right);
-            stack.push_back(node.left);
-            continue;
-          }
-          for (int g = node.first; g < node.first + node.count; ++g)
-            if (g != f && !(slot_dirty[g] && g < f)) visits[c].triangles(f, g);
-        }
-      }
+      for (size_t q = c * kChunk; q < std::min(queries.size(), (c + 1) * kChunk); ++q) runs[c].run(queries[q], stack);
     });
-    return merged(visits);
+    return merged(runs);
   }
   const std::vector<std::pair<int, int>> tasks = traversal_tasks(nodes_);
-  std::vector<Visit> visits(tasks.size(), Visit{*this, vertex_face, edge_edge, dirty, slot_dirty, {}});
+  std::vector<Visit> visits(tasks.size(), Visit{*this, vertex_face, edge_edge, {}});
   tbb::parallel_for(size_t(0), tasks.size(), [&](size_t t) {
     run_task(
         nodes_, tasks[t], [](int, int) { return false; }, [&](int i, int j) { visits[t].triangles(i, j); });

@@ -51,7 +51,7 @@ class MeshBvh {
   void refit(const std::vector<int>& vertices, const std::vector<Box3>& boxes);
 
   /// Every vertex-face and edge-edge pair sharing no vertex whose boxes overlap and that passes its test; with
-  /// `dirty` (#V), only those with a dirty vertex, found by one query per triangle that holds one. The traversal runs
+  /// `dirty` (#V), only those with a dirty vertex, found by one query per dirty vertex. The traversal runs
   /// in parallel over fixed subtrees, so the order of the result does not depend on the thread count.
   FeaturePairs pairs(const PairTest& vertex_face, const PairTest& edge_edge,
                      const std::vector<char>* dirty = nullptr) const;
@@ -60,6 +60,7 @@ class MeshBvh {
 
  private:
   struct Visit;
+  struct VertexQuery;
   void refit_nodes();
 
   Tris triangles_;  ///< by index, as given
