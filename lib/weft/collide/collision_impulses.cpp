@@ -1,7 +1,5 @@
 #include "weft/collide/collision_impulses.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <array>
 #include <cmath>
 
@@ -19,17 +17,19 @@ struct Contact {
   double gap0 = 0.0;
 };
 
-// The pair's contact, or false when it no longer collides or has no usable normal (left to the zones).
+// The pair's contact, or false when it no longer collides or has no usable normal (left to the zones). With
+// `known_toi`, the pair is known to collide at the velocities v and the CCD that found it gave that time.
 bool contact_at_impact(const Vec3s& x, const Vec3s& v, double dt, const std::array<int, 4>& q, bool is_vertex_face,
-                       Contact& c) {
+                       const double* known_toi, Contact& c) {
   std::array<Vec3, 4> a, b;
   for (int k = 0; k < 4; ++k) {
     a[k] = x[q[k]];
     b[k] = x[q[k]] + dt * v[q[k]];
   }
   const CcdSettings settings = step_ccd_settings();
-  double toi = 0.0;
-  if (!(is_vertex_face ? vertex_face_ccd(a, b, 0.0, &toi, settings) : edge_edge_ccd(a, b, 0.0, &toi, settings)))
+  double toi = known_toi ? *known_toi : 0.0;
+  if (!known_toi &&
+      !(is_vertex_face ? vertex_face_ccd(a, b, 0.0, &toi, settings) : edge_edge_ccd(a, b, 0.0, &toi, settings)))
     return false;
   std::array<Vec3, 4> at;
   for (int k = 0; k < 4; ++k) at[k] = a[k] + toi * (b[k] - a[k]);
@@ -64,7 +64,7 @@ bool contact_at_impact(const Vec3s& x, const Vec3s& v, double dt, const std::arr
 
 }  // namespace
 
-int apply_collision_impulses(const MeshBvh& bvh, const StepCollisions& found, const Vec3s& x,
+int apply_collision_impulses(const MeshBvh& bvh, const TimedCollisions& found, const Vec3s& x,
                              const std::vector<double>& mass, const Vec3s& held, const ImpulseSettings& settings,
                              double dt, Vec3s& v, std::vector<char>& changed, Vec3s& pressed) {
   const Tris& triangles = bvh.triangles();
@@ -72,30 +72,26 @@ int apply_collision_impulses(const MeshBvh& bvh, const StepCollisions& found, co
   struct Pair {
     std::array<int, 4> q;
     bool is_vertex_face;
-    bool has_contact;
-    Contact c;
+    double toi;
   };
   std::vector<Pair> pairs;
-  pairs.reserve(found.vertex_face.size() + found.edge_edge.size());
-  for (const auto& [p, f] : found.vertex_face)
-    pairs.push_back({{p, triangles[f][0], triangles[f][1], triangles[f][2]}, true, false, {}});
-  for (const auto& [i, j] : found.edge_edge)
-    pairs.push_back({{edges[i][0], edges[i][1], edges[j][0], edges[j][1]}, false, false, {}});
-  // The impulses go one pair after the other (Gauss-Seidel), each seeing the velocities the earlier ones left. The
-  // contacts (a CCD each) are found in parallel from the velocities as given, and found again, in order, only for a
-  // pair that an earlier impulse has moved: the same result as finding each in turn.
-  tbb::parallel_for(size_t(0), pairs.size(), [&](size_t k) {
-    Pair& p = pairs[k];
-    p.has_contact = contact_at_impact(x, v, dt, p.q, p.is_vertex_face, p.c);
-  });
+  for (size_t k = 0; k < found.pairs.vertex_face.size(); ++k) {
+    const auto& [p, f] = found.pairs.vertex_face[k];
+    pairs.push_back({{p, triangles[f][0], triangles[f][1], triangles[f][2]}, true, found.vertex_face_toi[k]});
+  }
+  for (size_t k = 0; k < found.pairs.edge_edge.size(); ++k) {
+    const auto& [i, j] = found.pairs.edge_edge[k];
+    pairs.push_back({{edges[i][0], edges[i][1], edges[j][0], edges[j][1]}, false, found.edge_edge_toi[k]});
+  }
+  // The impulses go one pair after the other (Gauss-Seidel), each seeing the velocities the earlier ones left. A
+  // pair no earlier impulse moved still collides at the time its detection found; the others are tested again.
   std::vector<char> moved(v.size(), 0);
   int applied = 0;
-  for (Pair& p : pairs) {
+  for (const Pair& p : pairs) {
     const std::array<int, 4>& q = p.q;
-    if (moved[q[0]] || moved[q[1]] || moved[q[2]] || moved[q[3]])
-      p.has_contact = contact_at_impact(x, v, dt, q, p.is_vertex_face, p.c);
-    if (!p.has_contact) continue;
-    const Contact& c = p.c;
+    const bool is_moved = moved[q[0]] || moved[q[1]] || moved[q[2]] || moved[q[3]];
+    Contact c;
+    if (!contact_at_impact(x, v, dt, q, p.is_vertex_face, is_moved ? nullptr : &p.toi, c)) continue;
     const PairMotion m = pair_motion(c.frame, mass, held, v);
     // The normal velocity that ends the step at the separation, to first order in the motion.
     const double wanted = (settings.separation - c.gap0) / dt;

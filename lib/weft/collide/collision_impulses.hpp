@@ -17,12 +17,13 @@ struct ImpulseSettings {
 };
 
 /// Changes velocities v (m/s) of bvh's mesh at positions x (m) for each pair of `found` (a step of dt s) that
-/// still collides when its turn comes, in the order given. `mass` and `held` as for apply_repulsions (pinned
-/// vertices immovable; held ones may go out of their obstacle, not in). Each impulse is equal and opposite over
+/// still collides when its turn comes, in the order given (`found` as detected at these x and v: a pair whose
+/// vertices no earlier impulse moved takes its time of impact from there). `mass` and `held` as for apply_repulsions
+/// (pinned vertices immovable; held ones may go out of their obstacle, not in). Each impulse is equal and opposite over
 /// its pair (linear momentum kept). Vertices whose velocity changed are marked in `changed` (#V), and a vertex
 /// without a `pressed` direction (#V, zero when none) gets the one its impulse pushed it along, so that strain
 /// limiting can leave that direction alone. Returns the pairs that got an impulse.
-int apply_collision_impulses(const MeshBvh& bvh, const StepCollisions& found, const Vec3s& x,
+int apply_collision_impulses(const MeshBvh& bvh, const TimedCollisions& found, const Vec3s& x,
                              const std::vector<double>& mass, const Vec3s& held, const ImpulseSettings& settings,
                              double dt, Vec3s& v, std::vector<char>& changed, Vec3s& pressed);
 

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 #include "weft/core/closest_point.hpp"
 #include "weft/core/error.hpp"
@@ -285,6 +287,37 @@ StepCollisions PairCache::collisions(const Vec3s& x0, const Vec3s& x1, double mi
   return select(
       dirty, skip, [&](int p, int f) { return vertex_face_meets(x0, x1, p, triangles[f], min_distance); },
       [&](int i, int j) { return edge_edge_meets(x0, x1, edges[i], edges[j], min_distance); });
+}
+
+TimedCollisions PairCache::timed_collisions(const Vec3s& x0, const Vec3s& x1, const std::vector<char>* dirty) {
+  const Tris& triangles = bvh_.triangles();
+  const std::vector<Edge>& edges = bvh_.edges();
+  // The tests run concurrently; the few pairs that collide leave their times here, keyed, so the order of the
+  // tests does not matter.
+  std::mutex guard;
+  std::map<std::pair<int, int>, double> vertex_face_toi, edge_edge_toi;
+  const auto keep = [&](std::map<std::pair<int, int>, double>& times, int first, int second, double toi) {
+    const std::lock_guard<std::mutex> lock(guard);
+    times[{first, second}] = toi;
+  };
+  TimedCollisions out;
+  out.pairs = select(
+      dirty, {},
+      [&](int p, int f) {
+        double toi = 0.0;
+        const bool meets = vertex_face_meets(x0, x1, p, triangles[f], 0.0, &toi);
+        if (meets) keep(vertex_face_toi, p, f, toi);
+        return meets;
+      },
+      [&](int i, int j) {
+        double toi = 0.0;
+        const bool meets = edge_edge_meets(x0, x1, edges[i], edges[j], 0.0, &toi);
+        if (meets) keep(edge_edge_toi, i, j, toi);
+        return meets;
+      });
+  for (const auto& p : out.pairs.vertex_face) out.vertex_face_toi.push_back(vertex_face_toi.at(p));
+  for (const auto& p : out.pairs.edge_edge) out.edge_edge_toi.push_back(edge_edge_toi.at(p));
+  return out;
 }
 
 }  // namespace weft::collide

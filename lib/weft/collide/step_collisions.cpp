@@ -69,7 +69,8 @@ namespace {
 
 // Whether the pair (four points at the step's start a and end b) may come within min_distance: the distance bound,
 // the coplanarity test (at zero distance), then the CCD.
-bool pair_meets(const std::array<Vec3, 4>& a, const std::array<Vec3, 4>& b, bool is_vertex_face, double min_distance) {
+bool pair_meets(const std::array<Vec3, 4>& a, const std::array<Vec3, 4>& b, bool is_vertex_face, double min_distance,
+                double* toi) {
   const int split = is_vertex_face ? 1 : 2;
   double far = 0.0;
   for (int i = 0; i < split; ++i)
@@ -91,8 +92,8 @@ bool pair_meets(const std::array<Vec3, 4>& a, const std::array<Vec3, 4>& b, bool
       stays_apart(a, b, is_vertex_face, 0.0, d0, 1.0, gap_at(a, b, 1.0, is_vertex_face), D, reach, kApartDepth))
     return false;
   const CcdSettings settings = step_ccd_settings();
-  return is_vertex_face ? vertex_face_ccd(a, b, min_distance, nullptr, settings)
-                        : edge_edge_ccd(a, b, min_distance, nullptr, settings);
+  return is_vertex_face ? vertex_face_ccd(a, b, min_distance, toi, settings)
+                        : edge_edge_ccd(a, b, min_distance, toi, settings);
 }
 
 }  // namespace
@@ -104,13 +105,14 @@ CcdSettings step_ccd_settings() {
   return s;
 }
 
-bool vertex_face_meets(const Vec3s& x0, const Vec3s& x1, int p, const Tri& t, double min_distance) {
-  return pair_meets({x0[p], x0[t[0]], x0[t[1]], x0[t[2]]}, {x1[p], x1[t[0]], x1[t[1]], x1[t[2]]}, true, min_distance);
+bool vertex_face_meets(const Vec3s& x0, const Vec3s& x1, int p, const Tri& t, double min_distance, double* toi) {
+  return pair_meets({x0[p], x0[t[0]], x0[t[1]], x0[t[2]]}, {x1[p], x1[t[0]], x1[t[1]], x1[t[2]]}, true, min_distance,
+                    toi);
 }
 
-bool edge_edge_meets(const Vec3s& x0, const Vec3s& x1, const Edge& a, const Edge& b, double min_distance) {
+bool edge_edge_meets(const Vec3s& x0, const Vec3s& x1, const Edge& a, const Edge& b, double min_distance, double* toi) {
   return pair_meets({x0[a[0]], x0[a[1]], x0[b[0]], x0[b[1]]}, {x1[a[0]], x1[a[1]], x1[b[0]], x1[b[1]]}, false,
-                    min_distance);
+                    min_distance, toi);
 }
 
 StepCollisions step_collisions(MeshBvh& bvh, const Vec3s& x0, const Vec3s& x1, double min_distance) {

@@ -19,10 +19,19 @@ CcdSettings step_ccd_settings();
 
 /// Whether vertex p may come within `min_distance` (m) of triangle t while every vertex moves linearly from x0 to
 /// x1 (m). Conservative: never false when it does (ccd.hpp). A pair whose distance at the start exceeds what the
-/// motion can close is answered without the CCD.
-bool vertex_face_meets(const Vec3s& x0, const Vec3s& x1, int p, const Tri& t, double min_distance);
+/// motion can close is answered without the CCD. On true, `*toi` (if not null) gets the CCD's lower bound on the
+/// first time of contact, as a fraction of the step.
+bool vertex_face_meets(const Vec3s& x0, const Vec3s& x1, int p, const Tri& t, double min_distance,
+                       double* toi = nullptr);
 /// The same for edges a and b.
-bool edge_edge_meets(const Vec3s& x0, const Vec3s& x1, const Edge& a, const Edge& b, double min_distance);
+bool edge_edge_meets(const Vec3s& x0, const Vec3s& x1, const Edge& a, const Edge& b, double min_distance,
+                     double* toi = nullptr);
+
+/// Colliding pairs and, per pair in the same order, the lower bound on its time of impact that found it.
+struct TimedCollisions {
+  StepCollisions pairs;
+  std::vector<double> vertex_face_toi, edge_edge_toi;
+};
 
 /// Pairs of bvh's mesh, over positions x0 at the step's start and x1 at its end (m), that come within
 /// `min_distance` (m) of each other during the step under linear motion; primitives that share a vertex are left

@@ -46,7 +46,8 @@ bool SelfContact::resolve(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v
   for (int round = 0; round < kImpulseRounds; ++round, is_first = false) {
     end_of_step();
     cache_.cover(x, x1, 0.0);
-    const collide::StepCollisions c = cache_.collisions(x, x1, 0.0, is_first ? nullptr : &changed);
+    const collide::TimedCollisions timed = cache_.timed_collisions(x, x1, is_first ? nullptr : &changed);
+    const collide::StepCollisions& c = timed.pairs;
     if (c.vertex_face.empty() && c.edge_edge.empty()) return true;
     // The next round tests the pairs of every vertex found here, whether or not it got an impulse.
     changed.assign(n, 0);
@@ -56,8 +57,8 @@ bool SelfContact::resolve(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v
       changed[p] = changed[tris[f][0]] = changed[tris[f][1]] = changed[tris[f][2]] = 1;
     for (const auto& [a, b] : c.edge_edge)
       changed[edges[a][0]] = changed[edges[a][1]] = changed[edges[b][0]] = changed[edges[b][1]] = 1;
-    collide::apply_collision_impulses(cache_.bvh(), c, x, mass_, held, {0.1 * thickness_, friction_}, dt, v, changed,
-                                      pressed);
+    collide::apply_collision_impulses(cache_.bvh(), timed, x, mass_, held, {0.1 * thickness_, friction_}, dt, v,
+                                      changed, pressed);
   }
   // The failsafe: rigid impact zones (Sec. 7.4). A pinned or held vertex enters a zone with overwhelming mass, so
   // the zone follows its motion.
