@@ -221,6 +221,7 @@ struct MeshBvh::VertexQuery {
       if (b < 0) continue;
       const Edge& eb = bvh.edges_[b];
       const Box3& box_b = bvh.edge_box_[b];
+      if (!box_b.intersects(reach)) continue;
       for (int k = 0; k < edge_count; ++k) {
         const int a = edges[k];
         const Edge& ea = bvh.edges_[a];
