@@ -28,6 +28,13 @@ Vec3 mean(const Vec3s& x) {
   return x.empty() ? sum : Vec3(sum / double(x.size()));
 }
 
+// Whether the path a -> b, grown by pad, stays in the ball: squared, as this runs for every vertex at every cover.
+template <class Room>
+bool stays_in(const Room& room, const Vec3& a, const Vec3& b, double pad) {
+  const double inner = room.radius - pad;
+  return inner >= 0.0 && std::max((a - room.center).squaredNorm(), (b - room.center).squaredNorm()) <= inner * inner;
+}
+
 double farthest(const Vec3& c, const Vec3& a, const Vec3& b) {
   return std::sqrt(std::max((a - c).squaredNorm(), (b - c).squaredNorm()));
 }
@@ -90,7 +97,7 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
       const Vec3 a = x0[i] - c0_, b = x1[i] - c1_;
       const Box3 box(a.cwiseMin(b).array() - pad, a.cwiseMax(b).array() + pad);
       now_[i] = box;
-      left[i] = is_new || farthest(room_[i].center, a, b) + pad > room_[i].radius;
+      left[i] = is_new || !stays_in(room_[i], a, b, pad);
     }
   });
   const size_t left_count = std::count(left.begin(), left.end(), 1);
