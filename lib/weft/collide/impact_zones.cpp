@@ -77,7 +77,7 @@ ZoneReport resolve_with_impact_zones(PairCache& cache, const Vec3s& x, const std
     // whose velocity the last round changed.
     cache.cover(x, x1, 0.5 * min_distance);
     const StepCollisions c =
-        cache.collisions(x, x1, min_distance, report.iterations == 0 ? changed : &dirty, same_zone);
+        cache.collisions(x, x1, min_distance, report.iterations == 0 ? changed : &dirty, same_zone).pairs;
     if (c.vertex_face.empty() && c.edge_edge.empty()) {
       report.is_resolved = true;
       break;

@@ -28,15 +28,14 @@ Vec3 mean(const Vec3s& x) {
   return x.empty() ? sum : Vec3(sum / double(x.size()));
 }
 
-// Whether the path a -> b, grown by pad, stays in the ball: squared, as this runs for every vertex at every cover.
-template <class Room>
-bool stays_in(const Room& room, const Vec3& a, const Vec3& b, double pad) {
-  const double inner = room.radius - pad;
-  return inner >= 0.0 && std::max((a - room.center).squaredNorm(), (b - room.center).squaredNorm()) <= inner * inner;
+// The squared distance from c of the farther end of the path a -> b.
+double farthest_squared(const Vec3& c, const Vec3& a, const Vec3& b) {
+  return std::max((a - c).squaredNorm(), (b - c).squaredNorm());
 }
 
-double farthest(const Vec3& c, const Vec3& a, const Vec3& b) {
-  return std::sqrt(std::max((a - c).squaredNorm(), (b - c).squaredNorm()));
+// Whether the path a -> b, grown by pad, stays in the ball: squared, as this runs for every vertex at every cover.
+bool stays_in(const Vec3& center, double radius, const Vec3& a, const Vec3& b, double pad) {
+  return radius >= pad && farthest_squared(center, a, b) <= (radius - pad) * (radius - pad);
 }
 
 }  // namespace
@@ -97,7 +96,7 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
       const Vec3 a = x0[i] - c0_, b = x1[i] - c1_;
       const Box3 box(a.cwiseMin(b).array() - pad, a.cwiseMax(b).array() + pad);
       now_[i] = box;
-      left[i] = is_new || !stays_in(room_[i], a, b, pad);
+      left[i] = is_new || !stays_in(room_[i].center, room_[i].radius, a, b, pad);
     }
   });
   const size_t left_count = std::count(left.begin(), left.end(), 1);
@@ -105,7 +104,7 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
   room_.resize(n);
   const auto new_room = [&](size_t i) {
     const Vec3 a = x0[i] - c0_, b = x1[i] - c1_, c = 0.5 * (a + b);
-    room_[i] = {c + kLead * margin_ * (b - a).normalized(), farthest(c, a, b) + pad + margin_};
+    room_[i] = {c + kLead * margin_ * (b - a).normalized(), std::sqrt(farthest_squared(c, a, b)) + pad + margin_};
   };
   ++searches_;
   // Few vertices out of room: the pairs of the others stay (their rooms did not change); those of the vertices that
@@ -287,16 +286,8 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
   return out;
 }
 
-StepCollisions PairCache::collisions(const Vec3s& x0, const Vec3s& x1, double min_distance,
-                                     const std::vector<char>* dirty, const SkipPair& skip) {
-  const Tris& triangles = bvh_.triangles();
-  const std::vector<Edge>& edges = bvh_.edges();
-  return select(
-      dirty, skip, [&](int p, int f) { return vertex_face_meets(x0, x1, p, triangles[f], min_distance); },
-      [&](int i, int j) { return edge_edge_meets(x0, x1, edges[i], edges[j], min_distance); });
-}
-
-TimedCollisions PairCache::timed_collisions(const Vec3s& x0, const Vec3s& x1, const std::vector<char>* dirty) {
+TimedCollisions PairCache::collisions(const Vec3s& x0, const Vec3s& x1, double min_distance,
+                                      const std::vector<char>* dirty, const SkipPair& skip) {
   const Tris& triangles = bvh_.triangles();
   const std::vector<Edge>& edges = bvh_.edges();
   // The tests run concurrently; the few pairs that collide leave their times here, keyed, so the order of the
@@ -309,16 +300,16 @@ TimedCollisions PairCache::timed_collisions(const Vec3s& x0, const Vec3s& x1, co
   };
   TimedCollisions out;
   out.pairs = select(
-      dirty, {},
+      dirty, skip,
       [&](int p, int f) {
         double toi = 0.0;
-        const bool meets = vertex_face_meets(x0, x1, p, triangles[f], 0.0, &toi);
+        const bool meets = vertex_face_meets(x0, x1, p, triangles[f], min_distance, &toi);
         if (meets) keep(vertex_face_toi, p, f, toi);
         return meets;
       },
       [&](int i, int j) {
         double toi = 0.0;
-        const bool meets = edge_edge_meets(x0, x1, edges[i], edges[j], 0.0, &toi);
+        const bool meets = edge_edge_meets(x0, x1, edges[i], edges[j], min_distance, &toi);
         if (meets) keep(edge_edge_toi, i, j, toi);
         return meets;
       });

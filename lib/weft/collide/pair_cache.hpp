@@ -49,13 +49,10 @@ class PairCache {
                       const PairTest& edge_edge);
 
   /// The pairs that come within `min_distance` (m) during the step of the last cover() (x0 -> x1), conservative
-  /// (step_collisions.hpp), each list sorted; `dirty` and `skip` as for select().
-  StepCollisions collisions(const Vec3s& x0, const Vec3s& x1, double min_distance,
-                            const std::vector<char>* dirty = nullptr, const SkipPair& skip = {});
-
-  /// The pairs that collide (come within zero distance) during the step of the last cover() (x0 -> x1), with the
-  /// time of impact the CCD found for each; `dirty` as for select().
-  TimedCollisions timed_collisions(const Vec3s& x0, const Vec3s& x1, const std::vector<char>* dirty);
+  /// (step_collisions.hpp), each list sorted, with the time of impact the CCD found for each; `dirty` and `skip` as
+  /// for select().
+  TimedCollisions collisions(const Vec3s& x0, const Vec3s& x1, double min_distance,
+                             const std::vector<char>* dirty = nullptr, const SkipPair& skip = {});
 
   /// The rooms and the list. What a select() passes to its test depends on what the list holds beyond the step's
   /// needs, hence on the rooms' history: a checkpoint keeps them, so a resumed run takes the same steps.

@@ -45,9 +45,7 @@ std::vector<Pair> close_pairs(PairCache& cache, const Vec3s& x, double h) {
     for (int v : vertices) b.extend(x[v]);
     return b;
   };
-  const auto apart = [&](const Box3& a, const Box3& b) {
-    return ((a.min().array() - h) > b.max().array()).any() || ((b.min().array() - h) > a.max().array()).any();
-  };
+  const auto apart = [&](const Box3& a, const Box3& b) { return a.squaredExteriorDistance(b) >= h * h; };
   const FeaturePairs found = cache.select(
       nullptr, {},
       [&](int p, int f) {

@@ -79,9 +79,7 @@ bool pair_meets(const std::array<Vec3, 4>& a, const std::array<Vec3, 4>& b, bool
   // The start's boxes of the two primitives are apart by at most their distance: a cheaper first look.
   Box3 first, second;
   for (int k = 0; k < 4; ++k) (k < split ? first : second).extend(a[k]);
-  const double box_gap =
-      std::max({(first.min() - second.max()).maxCoeff(), (second.min() - first.max()).maxCoeff(), 0.0});
-  if (box_gap > D + reach) return false;
+  if (first.squaredExteriorDistance(second) > (D + reach) * (D + reach)) return false;
   const double d0 = gap_at(a, b, 0.0, is_vertex_face);
   if (d0 > D + reach) return false;  // d(t) >= d0 - t D
   if (min_distance == 0.0 &&

@@ -46,7 +46,7 @@ bool SelfContact::resolve(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v
   for (int round = 0; round < kImpulseRounds; ++round, is_first = false) {
     end_of_step();
     cache_.cover(x, x1, 0.0);
-    const collide::TimedCollisions timed = cache_.timed_collisions(x, x1, is_first ? nullptr : &changed);
+    const collide::TimedCollisions timed = cache_.collisions(x, x1, 0.0, is_first ? nullptr : &changed);
     const collide::StepCollisions& c = timed.pairs;
     if (c.vertex_face.empty() && c.edge_edge.empty()) return true;
     // The next round tests the pairs of every vertex found here, whether or not it got an impulse.
