@@ -16,7 +16,9 @@ function(weft_module name)
 endfunction()
 
 # weft_test(MODULE): one GoogleTest binary per module from tests/MODULE/*.cpp, each test its own CTest case.
-# Tests get the source dir (scenes, shared data) and the CLI path for end-to-end checks.
+# Tests get the source dir (scenes, shared data) and the CLI path for end-to-end checks. Their temporary files go
+# to build/test_tmp (TEST_TMPDIR, which ::testing::TempDir() reads), so that two build trees never share a folder
+# and /tmp does not fill up over many runs.
 function(weft_test module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   if(NOT sources)
@@ -27,5 +29,11 @@ function(weft_test module)
   target_compile_definitions(test_${module} PRIVATE
     WEFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WEFT_BINARY="$<TARGET_FILE:weft>")
   add_dependencies(test_${module} weft)
-  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60)
+  weft_discover_tests(test_${module})
+endfunction()
+
+# weft_discover_tests(TARGET): each GoogleTest of TARGET as a CTest case, with temporary files in build/test_tmp.
+function(weft_discover_tests target)
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/test_tmp)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "TEST_TMPDIR=${PROJECT_BINARY_DIR}/test_tmp/")
 endfunction()

@@ -26,7 +26,8 @@ using weft::app::test::write;
 class SlurmFarm : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    state_ = (fs::path(::testing::TempDir()) / ("weft_slurm_" + std::to_string(getpid()))).string();
+    // Under /tmp, not TempDir(): munge's socket path must stay short. The pid keeps parallel test processes apart.
+    state_ = "/tmp/weft_slurm_" + std::to_string(getpid());
     const std::string script = std::string(WEFT_SOURCE_DIR) + "/scripts/slurm-local.sh";
     ASSERT_TRUE(fs::exists(script)) << script << " is missing";
     const auto r = run_shell(script + " start " + state_);
@@ -48,6 +49,8 @@ class SlurmFarm : public ::testing::Test {
     const auto r = run_shell(std::string(WEFT_SOURCE_DIR) + "/scripts/slurm-local.sh stop " + state_);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     unsetenv("SLURM_CONF");
+    // The daemons' logs stay for a failed run; a clean one leaves nothing behind.
+    if (r.exit_code == 0 && !::testing::UnitTest::GetInstance()->Failed()) fs::remove_all(state_);
   }
 
   void SetUp() override {
