@@ -47,5 +47,10 @@ print("%-28s %8d %7d %10.2f %10.1f %11.1f %14.0f %6s %10.4f %s" % (
 PY
 done
 # The distance-field build on its own: a 50,000-triangle mesh at 5 mm voxels, half-width 3 (issue 3's figure);
-# the cloth-cloth broad and narrow phase on their own: refit and query time per triangle, CCD time per query.
-if [ $# -eq 0 ]; then echo; scripts/bench_part.sh sdf; echo; scripts/bench_part.sh collide; fi
+# the cloth-cloth broad and narrow phase on their own: refit and query time per triangle, CCD time per query;
+# self-collision's cost again, as the median of interleaved off/on pairs (one run each drifts with the machine).
+if [ $# -eq 0 ]; then
+  echo; scripts/bench_part.sh sdf
+  echo; scripts/bench_part.sh collide
+  echo; scripts/bench_self.sh --threads "$threads"
+fi
