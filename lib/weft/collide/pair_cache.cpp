@@ -108,7 +108,7 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
   };
   ++searches_;
   // Few vertices out of room: the pairs of the others stay (their rooms did not change); those of the vertices that
-  // left are dropped and searched again, by queries of the triangles that hold them.
+  // left are dropped and searched again, by one tree query per such vertex (MeshBvh::pairs with `dirty`).
   if (!is_new && left_count * kPartialShare < n) {
     for (size_t v = 0; v < n; ++v) {
       if (!left[v]) continue;
