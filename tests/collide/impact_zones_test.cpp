@@ -66,6 +66,41 @@ TEST(ImpactZones, CollinearZoneKeepsItsMomentum) {
   EXPECT_LT((after.angular - before.angular).norm(), 1e-14);
 }
 
+TEST(ImpactZones, AZoneOnTheGroundKeepsItsHorizontalMomentumAndStaysOut) {
+  // Two layers of a fold 1 mm apart: the lower three vertices rest on the ground (held, normal +y, at rest after
+  // obstacle contact), the upper three fall onto them at 1 m/s and slide sideways at 0.5 m/s, with spin. The
+  // ground's impulses are vertical, so the zone's momentum along x and z stays to round-off (1e-15 kg m/s, terms
+  // of 1e-4), and no held vertex moves down (1e-9 m/s of the 1 m/s scale, the solver's tolerance).
+  const Vec3s x = {{0, 0, 0}, {0.1, 0, 0}, {0, 0, 0.1}, {0.02, 0.001, 0.01}, {0.12, 0.001, 0.0}, {0.0, 0.001, 0.11}};
+  Vec3s v = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0.5, -1.0, 0.1}, {0.4, -1.0, 0.0}, {0.5, -0.9, -0.1}};
+  const std::vector<double> m = {1e-4, 2e-4, 1e-4, 1e-4, 1e-4, 3e-4};
+  const Vec3 up(0, 1, 0);
+  const Vec3s held = {up, up, up, Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  const std::vector<int> zone = {0, 1, 2, 3, 4, 5};
+  const Momenta before = momenta(x, v, m, zone);
+  make_rigid(zone, x, m, v, held);
+  const Momenta after = momenta(x, v, m, zone);
+  EXPECT_NEAR(after.linear.x(), before.linear.x(), 1e-15);
+  EXPECT_NEAR(after.linear.z(), before.linear.z(), 1e-15);
+  EXPECT_GT(after.linear.y(), before.linear.y());  // the ground stopped the fall
+  for (int i = 0; i < 3; ++i) EXPECT_GE(v[i].y(), -1e-9) << i;
+  for (int i = 1; i < 6; ++i) EXPECT_NEAR((v[i] - v[0]).dot(x[i] - x[0]), 0.0, 1e-12) << i;  // still rigid
+  // The zone slides on: its centre keeps the sideways velocity of the momentum, 0.5 of the upper layer's mass.
+  EXPECT_GT(after.linear.x() / 9e-4, 0.2);
+}
+
+TEST(ImpactZones, APinnedZoneIgnoresTheGround) {
+  // A pin's motion wins: a zone with a vertex of kPinnedMass moves as it would without the obstacle.
+  const Vec3s x = {{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}};
+  const Vec3s v0 = {{0, -1, 0}, {0, 0, 0}, {0, 0, 0}};
+  const std::vector<double> m = {kPinnedMass, 1e-4, 1e-4};
+  Vec3s free = v0, held = v0;
+  make_rigid({0, 1, 2}, x, m, free);
+  make_rigid({0, 1, 2}, x, m, held, {Vec3::Zero(), Vec3(0, 1, 0), Vec3::Zero()});
+  EXPECT_LT(free[1].y(), -0.1);  // the ground would have something to do (-0.5 m/s)
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(held[i], free[i]) << i;
+}
+
 TEST(ImpactZones, TheFailsafeStopsTwoSheetsPassingThroughEachOther) {
   // Two 3 x 3 vertex patches 1 cm apart, closing at 2 m/s over a 10 ms step: they would cross by 1 cm.
   Vec3s x, v;
@@ -92,7 +127,7 @@ TEST(ImpactZones, TheFailsafeStopsTwoSheetsPassingThroughEachOther) {
   for (size_t i = 0; i < x.size(); ++i) x1[i] = x[i] + 0.01 * v[i];
   ASSERT_FALSE(step_collisions(x, x1, t, 0.0).vertex_face.empty());  // the setup does collide
   PairCache cache(t, x, 0.01);
-  const ZoneReport r = resolve_with_impact_zones(cache, x, m, 0.01, 0.0, 10, v);
+  const ZoneReport r = resolve_with_impact_zones(cache, x, m, {}, 0.01, 0.0, 10, v);
   EXPECT_TRUE(r.is_resolved);
   EXPECT_GE(r.iterations, 1);
   EXPECT_EQ(r.zones, 1);  // the two patches move as one

@@ -1,7 +1,7 @@
 // The shipped self-collision scenes, reduced for CI (coarser sheets, shorter shots): the pile of four sheets and
 // the twisting sphere end every frame with zero intersecting triangle pairs (the exact audit), no vertex inside an
 // obstacle and the strain limit kept; the twist does turn the cloth, and the pile without self-collision does
-// pass through itself.
+// pass through itself. A sheet folded onto itself on the ground stays where it lands.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,6 +65,28 @@ TEST(ShippedSelfCollision, ClothPileWithoutItPassesThroughItself) {
   Stepper stepper(world);
   for (int f = s.frames.start + 1; f <= s.frames.end; ++f) stepper.advance_to(s.frames.time_of(f), f);
   EXPECT_GT(SelfContact(world.system()).intersections(world.state().x), 0);
+}
+
+TEST(ShippedSelfCollision, AFoldedSheetOnTheGroundStaysWhereItLands) {
+  // The stress scene's sheet at 12 x 12 (of 24 x 24) falls edge first and folds onto itself on the ground by frame
+  // 24. From there to frame 48 its centroid moved 0.32 m sideways when rigid impact zones followed their
+  // ground-held vertices, and moves 2 mm now; 2 cm is the bound.
+  nlohmann::json j = read_scene("stress/fold_pile.json");
+  set_resolution(j, 12);
+  const scene::Scene s = load(j, "stress/fold_pile.json");
+  World world(s);
+  Stepper stepper(world);
+  const auto centroid = [&] {
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& p : world.state().x) c += p;
+    return Vec3(c / double(world.state().x.size()));
+  };
+  const int landed = 24;
+  for (int f = s.frames.start + 1; f <= landed; ++f) stepper.advance_to(s.frames.time_of(f), f);
+  const Vec3 at_landing = centroid();
+  expect_clean_frames(world, stepper, s, landed + 1, s.frames.end);
+  const Vec3 moved = centroid() - at_landing;
+  EXPECT_LT(std::hypot(moved.x(), moved.z()), 0.02) << "centroid moved " << moved.transpose() << " m";
 }
 
 TEST(ShippedSelfCollision, SphereTwistTurnsTheClothAndEndsEveryFrameIntersectionFree) {

@@ -9,6 +9,10 @@
 namespace weft::collide {
 namespace {
 
+// Projected Gauss-Seidel sweeps: most zones settle within 10; the rest end within 0.2% of their speed, which the
+// obstacle pass after cloth-cloth contact takes up.
+constexpr int kHoldPasses = 100;
+
 int find(std::vector<int>& parent, int v) {
   while (parent[v] != v) v = parent[v] = parent[parent[v]];
   return v;
@@ -20,9 +24,49 @@ void unite(std::vector<int>& parent, int a, int b) {
   if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the smaller index is the root: deterministic
 }
 
+// Obstacle contact on the rigid zone: a held vertex i (outward normal n_i) keeps at least the normal velocity
+// c_i = v_i . n_i that obstacle contact gave it. Normal impulses lambda_i >= 0 at those points, by projected
+// Gauss-Seidel on the zone's six degrees of freedom, as a rigid-body contact solver does; they change the zone's
+// momentum only along the normals, so a zone resting on the ground keeps its horizontal momentum. (A zone that
+// simply followed its held vertices gained whatever their motion imposed: a 12 x 12 pile slid a metre.)
+void hold_up(const std::vector<int>& zone, const Vec3s& x, const std::vector<double>& mass, const Vec3& x_cm, double m,
+             const Mat3& I_inv, const Vec3s& held, const Vec3s& v, Vec3& v_cm, Vec3& omega) {
+  struct Contact {
+    Vec3 r, n;
+    double target, inv_k, lambda;
+  };
+  std::vector<Contact> contacts;
+  for (int i : zone)
+    if (mass[i] >= kPinnedMass) return;  // a pin's motion is not the obstacle's to change
+  for (int i : zone) {
+    if (held[i] == Vec3::Zero()) continue;
+    const Vec3 r = x[i] - x_cm, n = held[i].normalized();
+    const Vec3 rn = r.cross(n);
+    contacts.push_back({r, n, v[i].dot(n), 1.0 / (1.0 / m + rn.dot(I_inv * rn)), 0.0});
+  }
+  if (contacts.empty()) return;
+  double speed = 0.0;  // m/s, the scale of the tolerance
+  for (int i : zone) speed = std::max(speed, v[i].norm());
+  const double tolerance = 1e-9 * speed;
+  for (int pass = 0; pass < kHoldPasses; ++pass) {
+    double worst = 0.0;
+    for (Contact& c : contacts) {
+      const double shortfall = c.target - (v_cm + omega.cross(c.r)).dot(c.n);
+      const double lambda = std::max(0.0, c.lambda + shortfall * c.inv_k);
+      const double d = lambda - c.lambda;
+      c.lambda = lambda;
+      v_cm += (d / m) * c.n;
+      omega += I_inv * (d * c.r.cross(c.n));
+      worst = std::max(worst, shortfall);
+    }
+    if (worst <= tolerance) break;
+  }
+}
+
 }  // namespace
 
-void make_rigid(const std::vector<int>& zone, const Vec3s& x, const std::vector<double>& mass, Vec3s& v) {
+void make_rigid(const std::vector<int>& zone, const Vec3s& x, const std::vector<double>& mass, Vec3s& v,
+                const Vec3s& held) {
   double m = 0.0;
   Vec3 x_cm = Vec3::Zero(), v_cm = Vec3::Zero();
   for (int i : zone) {
@@ -47,12 +91,14 @@ void make_rigid(const std::vector<int>& zone, const Vec3s& x, const std::vector<
   Vec3 inv = Vec3::Zero();
   for (int k = 0; k < 3; ++k)
     if (eig.eigenvalues()[k] > 1e-12 * largest) inv[k] = 1.0 / eig.eigenvalues()[k];
-  const Vec3 omega = eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose() * L;
+  const Mat3 I_inv = eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
+  Vec3 omega = I_inv * L;
+  if (!held.empty()) hold_up(zone, x, mass, x_cm, m, I_inv, held, v, v_cm, omega);
   for (int i : zone) v[i] = v_cm + omega.cross(x[i] - x_cm);  // 3.17
 }
 
-ZoneReport resolve_with_impact_zones(PairCache& cache, const Vec3s& x, const std::vector<double>& mass, double dt,
-                                     double min_distance, int max_iterations, Vec3s& v,
+ZoneReport resolve_with_impact_zones(PairCache& cache, const Vec3s& x, const std::vector<double>& mass,
+                                     const Vec3s& held, double dt, double min_distance, int max_iterations, Vec3s& v,
                                      const std::vector<char>* changed) {
   const int n = static_cast<int>(x.size());
   const Tris& triangles = cache.bvh().triangles();
@@ -103,7 +149,7 @@ ZoneReport resolve_with_impact_zones(PairCache& cache, const Vec3s& x, const std
       if (dirty[i]) zones[find(parent, i)].push_back(i);
     }
     for (const std::vector<int>& zone : zones)
-      if (!zone.empty()) make_rigid(zone, x, mass, v);
+      if (!zone.empty()) make_rigid(zone, x, mass, v, held);
   }
   for (int i = 0; i < n; ++i) report.zone_vertices += in_zone[i];
   for (int i = 0; i < n; ++i) report.zones += in_zone[i] && find(parent, i) == i;

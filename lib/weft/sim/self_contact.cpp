@@ -60,12 +60,13 @@ bool SelfContact::resolve(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v
     collide::apply_collision_impulses(cache_.bvh(), timed, x, mass_, held, {0.1 * thickness_, friction_}, dt, v,
                                       changed, pressed);
   }
-  // The failsafe: rigid impact zones (Sec. 7.4). A pinned or held vertex enters a zone with overwhelming mass, so
-  // the zone follows its motion.
+  // The failsafe: rigid impact zones (Sec. 7.4). A pinned vertex enters a zone with overwhelming mass, so the
+  // zone follows its motion; an obstacle holds a zone up by its held vertices' normal impulses.
   std::vector<double> mass = mass_;
-  for (size_t i = 0; i < mass.size(); ++i)
-    if (mass[i] <= 0.0 || (!held.empty() && held[i] != Vec3::Zero())) mass[i] = 1e30;
-  const collide::ZoneReport z = collide::resolve_with_impact_zones(cache_, x, mass, dt, 0.0, kZoneRounds, v, &changed);
+  for (double& m : mass)
+    if (m <= 0.0) m = collide::kPinnedMass;
+  const collide::ZoneReport z =
+      collide::resolve_with_impact_zones(cache_, x, mass, held, dt, 0.0, kZoneRounds, v, &changed);
   if (z.is_resolved) return true;
   why = "cloth-cloth collisions left after " + std::to_string(z.iterations) + " rounds of impact zones (" +
         std::to_string(z.zone_vertices) + " vertices in " + std::to_string(z.zones) + " zones)";
