@@ -27,8 +27,8 @@ void unite(std::vector<int>& parent, int a, int b) {
 // Obstacle contact on the rigid zone: a held vertex i (outward normal n_i) keeps at least the normal velocity
 // c_i = v_i . n_i that obstacle contact gave it. Normal impulses lambda_i >= 0 at those points, by projected
 // Gauss-Seidel on the zone's six degrees of freedom, as a rigid-body contact solver does; they change the zone's
-// momentum only along the normals, so a zone resting on the ground keeps its horizontal momentum. (A zone that
-// simply followed its held vertices gained whatever their motion imposed: a 12 x 12 pile slid a metre.)
+// momentum only along the normals, so a zone resting on the ground keeps its horizontal momentum. (Following the
+// held vertices at overwhelming mass instead gave the zone their motion from nowhere: a pile slid on the ground.)
 void hold_up(const std::vector<int>& zone, const Vec3s& x, const std::vector<double>& mass, const Vec3& x_cm, double m,
              const Mat3& I_inv, const Vec3s& held, const Vec3s& v, Vec3& v_cm, Vec3& omega) {
   struct Contact {
