@@ -1,7 +1,8 @@
 // The shipped self-collision scenes, reduced for CI (coarser sheets, shorter shots): the pile of four sheets and
 // the twisting sphere end every frame with zero intersecting triangle pairs (the exact audit), no vertex inside an
 // obstacle and the strain limit kept; the twist does turn the cloth, and the pile without self-collision does
-// pass through itself. A sheet folded onto itself on the ground stays where it lands.
+// pass through itself. A sheet folded onto itself on the ground stays where it lands, and the drape's pinches are
+// resolved within the step's rounds.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,6 +88,26 @@ TEST(ShippedSelfCollision, AFoldedSheetOnTheGroundStaysWhereItLands) {
   expect_clean_frames(world, stepper, s, landed + 1, s.frames.end);
   const Vec3 moved = centroid() - at_landing;
   EXPECT_LT(std::hypot(moved.x(), moved.z()), 0.02) << "centroid moved " << moved.transpose() << " m";
+}
+
+TEST(ShippedSelfCollision, TheDrapesPinchesAreResolvedWithinTheStep) {
+  // sphere_drape with self-collision, at 48 x 48 (of 64 x 64): its sides fold against the ball around frames
+  // 12-18. With obstacle contact only after the collision / strain rounds, 13 of its ~1000 steps were rejected
+  // there (and 29 at 64 x 64); with obstacle contact inside each round, 3. 5 is the bound.
+  nlohmann::json j = read_scene("sphere_drape.json");
+  set_resolution(j, 48);
+  j["solver"]["self_collision"] = true;
+  const scene::Scene s = load(j, "sphere_drape.json");
+  World world(s);
+  Stepper stepper(world);
+  int rejections = 0;
+  for (int f = s.frames.start + 1; f <= s.frames.end; ++f) {
+    rejections += stepper.advance_to(s.frames.time_of(f), f).rejections;
+    const FrameQuality q = measure_frame(world);
+    EXPECT_EQ(q.self_intersections, 0) << "frame " << f;
+    EXPECT_EQ(q.penetrating_vertices, 0) << "frame " << f;
+  }
+  EXPECT_LE(rejections, 5);
 }
 
 TEST(ShippedSelfCollision, SphereTwistTurnsTheClothAndEndsEveryFrameIntersectionFree) {

@@ -14,8 +14,10 @@ namespace {
 
 // Contact and strain limiting alternate at most this often per step; 4 settles a drape over a sphere.
 constexpr int kRespondRounds = 4;
-// Cloth-cloth collisions and strain limiting alternate at most this often.
-constexpr int kSelfRounds = 6;
+// Cloth-cloth collisions, strain limiting and obstacle contact alternate at most this often. A pinch's excess
+// strain about halves per round: with 6 rounds and obstacle contact only after them, 29 of the drape's steps were
+// rejected; now 1.
+constexpr int kSelfRounds = 10;
 
 bool is_finite(const Vec3s& a) {
   for (const Vec3& p : a)
@@ -274,43 +276,54 @@ int World::respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict) {
 }
 
 std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
+  const int n = system_.vertex_count;
   const Vec3s start = v;
   self_contact_->repel(state_.x, dt, contact_memory_.normal, v);
-  // Collision impulses move a few vertices against their neighbours, so strain limiting and collision resolution
-  // alternate. Strain limiting leaves alone the direction a vertex was pushed along, by an obstacle or by the
-  // other layer, as it does for obstacle contact alone; collisions get the last word, and a strain they leave over
-  // the limit rejects the step.
+  // Collision impulses move a few vertices against their neighbours, and may push one near an obstacle into it,
+  // so collision resolution alternates with strain limiting and then obstacle contact, as obstacle contact alone
+  // alternates with strain limiting. Strain limiting leaves alone the direction a vertex was pushed along, by an
+  // obstacle or by the other layer. A round ends with non-penetration, as respond_and_limit's do; collisions get
+  // the last word, and a strain they leave over the limit rejects the step.
   Vec3s pressed = contact_memory_.normal;
-  if (pressed.empty()) pressed.assign(system_.vertex_count, Vec3::Zero());
+  if (pressed.empty()) pressed.assign(n, Vec3::Zero());
   std::string why;
-  std::vector<char> touched;  // what the last strain pass moved; only its pairs can collide anew
+  std::vector<char> dirty, touched;  // what the last round's strain limiting and obstacle contact moved
+  const auto resolve = [&](const std::vector<char>* only) {
+    if (self_contact_->resolve(state_.x, dt, contact_memory_.normal, v, pressed, why, only)) return true;
+    if (why.empty()) why = "cloth-cloth collisions left";
+    return false;
+  };
   for (int round = 0; round < kSelfRounds; ++round) {
     const Vec3s before = round == 0 ? start : v;
-    if (!self_contact_->resolve(state_.x, dt, contact_memory_.normal, v, pressed, why, round == 0 ? nullptr : &touched))
-      return why.empty() ? "cloth-cloth collisions left" : why;
-    if (v == before) {
-      if (round == 0) return {};  // no cloth-cloth contact: strain and obstacles are as contact left them
-      break;                      // the last strain pass made no collision
-    }
+    if (!resolve(round == 0 ? nullptr : &dirty)) return why;
+    if (v == before) return {};  // no cloth-cloth contact, or none that the last round made
     if (round + 1 == kSelfRounds) break;
-    touched.assign(system_.vertex_count, 0);
-    const integrate::StrainReport strain =
-        integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, pressed,
-                                touched, v, contact_memory_.push);
-    if (strain.corrected_edges == 0) break;
+    touched.assign(n, 0);
+    integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, pressed, touched, v,
+                            contact_memory_.push);
+    const Vec3s limited = v;
+    dirty.assign(n, 0);
+    for (int i = 0; i < n; ++i) dirty[i] = touched[i] || v[i] != before[i];
+    respond(t1, dt, dirty, v);
+    bool any = false;
+    for (int i = 0; i < n; ++i) {
+      if (v[i] != limited[i] && pressed[i] == Vec3::Zero() && !contact_memory_.normal.empty())
+        pressed[i] = contact_memory_.normal[i];
+      any = (dirty[i] = touched[i] || v[i] != limited[i]) || any;
+    }
+    if (!any) return {};
   }
-  // A collision impulse can push a vertex near an obstacle into it: obstacle contact once more for the vertices
-  // cloth-cloth contact moved, then the cloth-cloth pairs of those it moved, which are now held (pushed out of the
+  // The cap: the last collisions may have pushed a vertex into an obstacle. Obstacle contact once more for the
+  // vertices they moved, then the cloth-cloth pairs of those it moved, which are now held (pushed out of the
   // obstacle only).
   if (obstacles_.empty()) return {};
-  std::vector<char> moved(system_.vertex_count, 0);
-  for (int i = 0; i < system_.vertex_count; ++i) moved[i] = v[i] != start[i];
+  std::vector<char> moved(n, 0);
+  for (int i = 0; i < n; ++i) moved[i] = v[i] != start[i];
   const Vec3s before = v;
   respond(t1, dt, moved, v);
   bool any = false;
-  for (int i = 0; i < system_.vertex_count; ++i) any = (moved[i] = v[i] != before[i]) || any;
-  if (any && !self_contact_->resolve(state_.x, dt, contact_memory_.normal, v, pressed, why, &moved))
-    return why.empty() ? "cloth-cloth collisions left" : why;
+  for (int i = 0; i < n; ++i) any = (moved[i] = v[i] != before[i]) || any;
+  if (any && !resolve(&moved)) return why;
   return {};
 }
 
