@@ -32,15 +32,18 @@ void set_resolution(nlohmann::json& j, int n) {
   for (auto& cloth : j["cloths"]) cloth["mesh"]["grid"]["resolution"] = {n, n};
 }
 
-// Runs frames first..last and checks the audit, the obstacles and the strain at each frame end.
-void expect_clean_frames(World& world, Stepper& stepper, const scene::Scene& s, int first, int last) {
+// Runs frames first..last and checks the audit, the obstacles and the strain at each frame end; returns the steps
+// rejected on the way.
+int expect_clean_frames(World& world, Stepper& stepper, const scene::Scene& s, int first, int last) {
+  int rejections = 0;
   for (int f = first; f <= last; ++f) {
-    stepper.advance_to(s.frames.time_of(f), f);
+    rejections += stepper.advance_to(s.frames.time_of(f), f).rejections;
     const FrameQuality q = measure_frame(world);
     EXPECT_EQ(q.self_intersections, 0) << "frame " << f;  // exact: no tolerance
     EXPECT_EQ(q.penetrating_vertices, 0) << "frame " << f;
     EXPECT_LE(q.max_strain, 1.01 * s.solver.strain_limit) << "frame " << f;  // the step's own 1% allowance
   }
+  return rejections;
 }
 
 TEST(ShippedSelfCollision, ClothPileEndsEveryFrameIntersectionFree) {
@@ -100,14 +103,7 @@ TEST(ShippedSelfCollision, TheDrapesPinchesAreResolvedWithinTheStep) {
   const scene::Scene s = load(j, "sphere_drape.json");
   World world(s);
   Stepper stepper(world);
-  int rejections = 0;
-  for (int f = s.frames.start + 1; f <= s.frames.end; ++f) {
-    rejections += stepper.advance_to(s.frames.time_of(f), f).rejections;
-    const FrameQuality q = measure_frame(world);
-    EXPECT_EQ(q.self_intersections, 0) << "frame " << f;
-    EXPECT_EQ(q.penetrating_vertices, 0) << "frame " << f;
-  }
-  EXPECT_LE(rejections, 5);
+  EXPECT_LE(expect_clean_frames(world, stepper, s, s.frames.start + 1, s.frames.end), 5);
 }
 
 TEST(ShippedSelfCollision, SphereTwistTurnsTheClothAndEndsEveryFrameIntersectionFree) {
