@@ -1,5 +1,6 @@
 #include "weft/collide/mesh_bvh.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -111,11 +112,18 @@ void MeshBvh::refit(const std::vector<int>& vertices, const std::vector<Box3>& b
 }
 
 void MeshBvh::refit_nodes() {
-  for (size_t e = 0; e < edges_.size(); ++e) edge_box_[e] = vertex_box_[edges_[e][0]].merged(vertex_box_[edges_[e][1]]);
-  for (size_t f = 0; f < slot_triangles_.size(); ++f) {
-    const Tri& t = slot_triangles_[f];
-    triangle_box_[f] = vertex_box_[t[0]].merged(vertex_box_[t[1]]).merged(vertex_box_[t[2]]);
-  }
+  const auto edge_boxes = [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t e = r.begin(); e < r.end(); ++e)
+      edge_box_[e] = vertex_box_[edges_[e][0]].merged(vertex_box_[edges_[e][1]]);
+  };
+  const auto triangle_boxes = [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t f = r.begin(); f < r.end(); ++f) {
+      const Tri& t = slot_triangles_[f];
+      triangle_box_[f] = vertex_box_[t[0]].merged(vertex_box_[t[1]]).merged(vertex_box_[t[2]]);
+    }
+  };
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, edges_.size(), 4096), edge_boxes);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, slot_triangles_.size(), 4096), triangle_boxes);
   fit_boxes(triangle_box_, nodes_);
 }
 

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -26,6 +27,12 @@ Vec3 mean(const Vec3s& x) {
   Vec3 sum = Vec3::Zero();
   for (const Vec3& p : x) sum += p;  // in index order: the same at any thread count
   return x.empty() ? sum : Vec3(sum / double(x.size()));
+}
+
+// Whether a pair's four vertices include a flagged one. Scanning the list with this costs about what lists of
+// entries per vertex would, and those cost as much again to keep up at every search.
+bool has_flagged(const std::vector<char>& flagged, const std::array<int, 4>& q) {
+  return flagged[q[0]] | flagged[q[1]] | flagged[q[2]] | flagged[q[3]];
 }
 
 // The squared distance from c of the farther end of the path a -> b.
@@ -72,7 +79,6 @@ void PairCache::restore(const PairList& s) {
   now_.assign(room_.size(), Box3());
   entries_.clear();
   dead_ = 0;
-  of_vertex_.assign(n, {});
   FeaturePairs found;
   found.vertex_face = s.vertex_face;
   found.edge_edge = s.edge_edge;
@@ -111,15 +117,20 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
   // left are dropped and searched again, by one tree query per such vertex (MeshBvh::pairs with `dirty`).
   if (!is_new && left_count * kPartialSearchShare < n) {
     searched_vertices_ += static_cast<long long>(left_count);
-    for (size_t v = 0; v < n; ++v) {
-      if (!left[v]) continue;
-      new_room(v);
-      for (int e : of_vertex_[v])
-        if (entries_[e].is_alive) {
-          entries_[e].is_alive = false;
-          ++dead_;
-        }
-    }
+    for (size_t v = 0; v < n; ++v)
+      if (left[v]) new_room(v);
+    std::atomic<size_t> dropped{0};
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, entries_.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+      size_t count = 0;
+      for (size_t k = r.begin(); k < r.end(); ++k) {
+        Entry& e = entries_[k];
+        if (!e.is_alive || !has_flagged(left, e.quad)) continue;
+        e.is_alive = false;
+        ++count;
+      }
+      dropped += count;
+    });
+    dead_ += dropped;
     search(&left);
     if (4 * dead_ > entries_.size()) compact();
     return;
@@ -128,7 +139,6 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
   for (size_t i = 0; i < n; ++i) new_room(i);
   entries_.clear();
   dead_ = 0;
-  of_vertex_.assign(n, {});
   search(nullptr);
 }
 
@@ -191,27 +201,19 @@ void PairCache::search(const std::vector<char>* left) {
 void PairCache::add(const FeaturePairs& found) {
   const Tris& triangles = bvh_.triangles();
   const std::vector<Edge>& edges = bvh_.edges();
-  const auto push = [&](int first, int second, bool is_vertex_face, const std::array<int, 4>& quad) {
-    for (int v : quad) of_vertex_[v].push_back(static_cast<int>(entries_.size()));
-    entries_.push_back({first, second, is_vertex_face, quad, true});
-  };
+  entries_.reserve(entries_.size() + found.vertex_face.size() + found.edge_edge.size());
   for (const auto& [p, f] : found.vertex_face) {
     const Tri& t = triangles[f];
-    push(p, f, true, {p, t[0], t[1], t[2]});
+    entries_.push_back({p, f, true, {p, t[0], t[1], t[2]}, true});
   }
-  for (const auto& [i, j] : found.edge_edge) push(i, j, false, {edges[i][0], edges[i][1], edges[j][0], edges[j][1]});
+  for (const auto& [i, j] : found.edge_edge)
+    entries_.push_back({i, j, false, {edges[i][0], edges[i][1], edges[j][0], edges[j][1]}, true});
 }
 
 void PairCache::compact() {
-  std::vector<Entry> alive;
-  alive.reserve(entries_.size() - dead_);
-  for (const Entry& e : entries_)
-    if (e.is_alive) alive.push_back(e);
-  entries_ = std::move(alive);
+  entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [](const Entry& e) { return !e.is_alive; }),
+                 entries_.end());
   dead_ = 0;
-  for (auto& list : of_vertex_) list.clear();
-  for (size_t k = 0; k < entries_.size(); ++k)
-    for (int v : entries_[k].quad) of_vertex_[v].push_back(static_cast<int>(k));
 }
 
 bool PairCache::overlaps(const Entry& e) const {
@@ -220,63 +222,62 @@ bool PairCache::overlaps(const Entry& e) const {
                           : touch(now_[q[0]].merged(now_[q[1]]), now_[q[2]].merged(now_[q[3]]));
 }
 
-void PairCache::gather(const std::vector<char>& flagged, std::vector<const Entry*>& out) {
-  mark_.resize(entries_.size(), 0);
-  const size_t start = out.size();
-  for (size_t v = 0; v < flagged.size(); ++v)
-    if (flagged[v])
-      for (int e : of_vertex_[v])
-        if (entries_[e].is_alive && !mark_[e]) {
-          mark_[e] = 1;
-          out.push_back(&entries_[e]);
-        }
-  for (size_t k = start; k < out.size(); ++k) mark_[out[k] - entries_.data()] = 0;
-}
-
 FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& skip, const PairTest& vertex_face,
                                const PairTest& edge_edge) {
   const size_t n = now_.size();
-  std::vector<const Entry*> look;  // the pairs to look at
+  FeaturePairs out;
+  // Looks at the entries of `list` that `look_at` takes, in parallel; then, in list order, counts and keeps what
+  // passed, from the bytes alone but for the few that passed. Per entry, the bits: its boxes overlap; it is not
+  // skipped either (a candidate); its test holds too; it is a vertex-face pair.
+  enum : char { kOverlaps = 1, kCandidate = 2, kPasses = 4, kVertexFace = 8 };
+  std::vector<char> state;
+  const auto scan = [&](const std::vector<Entry>& list, const auto& look_at) {
+    state.assign(list.size(), 0);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, list.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t k = r.begin(); k < r.end(); ++k) {
+        const Entry& e = list[k];
+        if (!look_at(e) || !overlaps(e)) continue;
+        if (skip && skip(e.quad)) {
+          state[k] = kOverlaps;
+          continue;
+        }
+        const bool passes = e.is_vertex_face ? vertex_face(e.first, e.second) : edge_edge(e.first, e.second);
+        state[k] = kOverlaps | kCandidate | (passes ? kPasses : 0) | (e.is_vertex_face ? kVertexFace : 0);
+      }
+    });
+    for (size_t k = 0; k < list.size(); ++k) {
+      const char bits = state[k];
+      if (!(bits & kCandidate)) continue;
+      ++(bits & kVertexFace ? out.vertex_face_candidates : out.edge_edge_candidates);
+      if (bits & kPasses)
+        (bits & kVertexFace ? out.vertex_face : out.edge_edge).emplace_back(list[k].first, list[k].second);
+    }
+  };
   if (dirty) {
-    gather(*dirty, look);
+    scan(entries_, [&](const Entry& e) { return e.is_alive && has_flagged(*dirty, e.quad); });
   } else {
     std::vector<char> grew(n, 1);
     size_t grew_count = n;
     if (seen_box_.size() == n) {
-      grew_count = 0;
-      for (size_t i = 0; i < n; ++i) grew_count += grew[i] = !seen_box_[i].contains(now_[i]);
+      std::atomic<size_t> grown{0};
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
+        size_t count = 0;
+        for (size_t i = r.begin(); i < r.end(); ++i) count += grew[i] = !seen_box_[i].contains(now_[i]);
+        grown += count;
+      });
+      grew_count = grown;
     }
     if (grew_count * kPartialSelectShare < n) {
-      gather(grew, look);
-      for (const Entry& e : seen_)
-        if (!(grew[e.quad[0]] || grew[e.quad[1]] || grew[e.quad[2]] || grew[e.quad[3]])) look.push_back(&e);
+      scan(entries_, [&](const Entry& e) { return e.is_alive && has_flagged(grew, e.quad); });
+      scan(seen_, [&](const Entry& e) { return !has_flagged(grew, e.quad); });
     } else {
-      // The whole list, remembered with the boxes for the step's later selects.
-      std::vector<char> hit(entries_.size(), 0);
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, entries_.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t k = r.begin(); k < r.end(); ++k) hit[k] = entries_[k].is_alive && overlaps(entries_[k]);
-      });
+      // The whole list, the pairs whose boxes overlapped remembered with the boxes for the step's later selects.
+      scan(entries_, [](const Entry& e) { return e.is_alive; });
       seen_box_ = now_;
       seen_.clear();
       for (size_t k = 0; k < entries_.size(); ++k)
-        if (hit[k]) seen_.push_back(entries_[k]);
-      for (const Entry& e : seen_) look.push_back(&e);
+        if (state[k] & kOverlaps) seen_.push_back(entries_[k]);
     }
-  }
-  std::vector<char> state(look.size(), 0);  // 2: boxes overlap, 3: and the test holds
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, look.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t k = r.begin(); k < r.end(); ++k) {
-      const Entry& e = *look[k];
-      if (!overlaps(e) || (skip && skip(e.quad))) continue;
-      state[k] = 2;
-      if (e.is_vertex_face ? vertex_face(e.first, e.second) : edge_edge(e.first, e.second)) state[k] = 3;
-    }
-  });
-  FeaturePairs out;
-  for (size_t k = 0; k < look.size(); ++k) {
-    const Entry& e = *look[k];
-    (e.is_vertex_face ? out.vertex_face_candidates : out.edge_edge_candidates) += state[k] > 1;
-    if (state[k] == 3) (e.is_vertex_face ? out.vertex_face : out.edge_edge).emplace_back(e.first, e.second);
   }
   std::sort(out.vertex_face.begin(), out.vertex_face.end());
   std::sort(out.edge_edge.begin(), out.edge_edge.end());

@@ -87,22 +87,18 @@ class PairCache {
   void add(const FeaturePairs& found);
   void compact();
   bool overlaps(const Entry& e) const;
-  /// The alive entries with a flagged vertex, each once.
-  void gather(const std::vector<char>& flagged, std::vector<const Entry*>& out);
 
   MeshBvh bvh_;
   double margin_;
   Vec3 c0_ = Vec3::Zero(), c1_ = Vec3::Zero();  ///< the step's reference motion (begin_step)
   std::vector<Entry> entries_;                  ///< the list, in the order found; dead ones wait for compact()
   size_t dead_ = 0;
-  std::vector<std::vector<int>> of_vertex_;  ///< per vertex, its entries (dead ones too)
-  std::vector<Room> room_;                   ///< per vertex, the ball its pairs were searched with
-  std::vector<Box3> now_;                    ///< per vertex, the box of the last cover()
+  std::vector<Room> room_;  ///< per vertex, the ball its pairs were searched with
+  std::vector<Box3> now_;   ///< per vertex, the box of the last cover()
   // The last select over the whole list: each vertex's box then, and the pairs whose boxes overlapped. A pair whose
   // boxes overlap now either has a vertex whose box is not inside its box then, or was one of those pairs.
   std::vector<Box3> seen_box_;
   std::vector<Entry> seen_;
-  std::vector<char> mark_;  ///< per entry, scratch for gather()
   long long searches_ = 0, searched_vertices_ = 0;
 };
 

@@ -41,8 +41,9 @@ class SelfContact {
   /// Rounds of one impulse per colliding pair before the zones take over (Bridson et al. use a few).
   static constexpr int kImpulseRounds = 3;
   /// How far a vertex may move, in shortest edges and relative to the cloth's mean motion, before the candidate
-  /// pairs are searched again (pair_cache.hpp).
-  static constexpr double kMarginEdges = 0.25;
+  /// pairs are searched again (pair_cache.hpp). Larger rooms take in neighbours on the same sheet, whose pairs every
+  /// select then looks at: 0.35 cost the drape a third more than 0.25, and 0.2 was the fastest of 0.175-0.25.
+  static constexpr double kMarginEdges = 0.2;
 
  private:
   const model::ClothSystem& system_;
