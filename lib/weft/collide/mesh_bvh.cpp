@@ -275,7 +275,7 @@ FeaturePairs MeshBvh::pairs(const PairTest& vertex_face, const PairTest& edge_ed
     std::vector<int> queries;
     for (int v = 0; v < vertex_count(); ++v)
       if ((*dirty)[v]) queries.push_back(v);
-    constexpr size_t kChunk = 16;  // queries per task, fixed
+    constexpr size_t kChunk = 4;  // queries per task, fixed
     std::vector<VertexQuery> runs((queries.size() + kChunk - 1) / kChunk,
                                   VertexQuery{*this, vertex_face, edge_edge, *dirty, {}, {}, {}});
     tbb::parallel_for(size_t(0), runs.size(), [&](size_t c) {

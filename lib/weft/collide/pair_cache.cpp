@@ -201,7 +201,6 @@ void PairCache::search(const std::vector<char>* left) {
 void PairCache::add(const FeaturePairs& found) {
   const Tris& triangles = bvh_.triangles();
   const std::vector<Edge>& edges = bvh_.edges();
-  entries_.reserve(entries_.size() + found.vertex_face.size() + found.edge_edge.size());
   for (const auto& [p, f] : found.vertex_face) {
     const Tri& t = triangles[f];
     entries_.push_back({p, f, true, {p, t[0], t[1], t[2]}, true});
@@ -226,35 +225,45 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
                                const PairTest& edge_edge) {
   const size_t n = now_.size();
   FeaturePairs out;
-  // Looks at the entries of `list` that `look_at` takes, in parallel; then, in list order, counts and keeps what
-  // passed, from the bytes alone but for the few that passed. Per entry, the bits: its boxes overlap; it is not
-  // skipped either (a candidate); its test holds too; it is a vertex-face pair.
-  enum : char { kOverlaps = 1, kCandidate = 2, kPasses = 4, kVertexFace = 8 };
-  std::vector<char> state;
-  const auto scan = [&](const std::vector<Entry>& list, const auto& look_at) {
-    state.assign(list.size(), 0);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, list.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t k = r.begin(); k < r.end(); ++k) {
+  // Looks at the entries of `list` that `look_at` takes, in fixed chunks run in parallel, each keeping what it
+  // found; the chunks are then joined in order. With `seen`, the entries whose boxes overlap are kept there too.
+  struct Part {
+    FeaturePairs found;
+    std::vector<int> overlapping;
+  };
+  constexpr size_t kChunk = 512;
+  const auto scan = [&](const std::vector<Entry>& list, const auto& look_at, std::vector<Entry>* seen) {
+    std::vector<Part> parts((list.size() + kChunk - 1) / kChunk);
+    tbb::parallel_for(size_t(0), parts.size(), [&](size_t c) {
+      Part& part = parts[c];
+      for (size_t k = c * kChunk; k < std::min(list.size(), (c + 1) * kChunk); ++k) {
         const Entry& e = list[k];
         if (!look_at(e) || !overlaps(e)) continue;
-        if (skip && skip(e.quad)) {
-          state[k] = kOverlaps;
-          continue;
+        if (seen) part.overlapping.push_back(static_cast<int>(k));
+        if (skip && skip(e.quad)) continue;
+        FeaturePairs& f = part.found;
+        if (e.is_vertex_face) {
+          ++f.vertex_face_candidates;
+          if (vertex_face(e.first, e.second)) f.vertex_face.emplace_back(e.first, e.second);
+        } else {
+          ++f.edge_edge_candidates;
+          if (edge_edge(e.first, e.second)) f.edge_edge.emplace_back(e.first, e.second);
         }
-        const bool passes = e.is_vertex_face ? vertex_face(e.first, e.second) : edge_edge(e.first, e.second);
-        state[k] = kOverlaps | kCandidate | (passes ? kPasses : 0) | (e.is_vertex_face ? kVertexFace : 0);
       }
     });
-    for (size_t k = 0; k < list.size(); ++k) {
-      const char bits = state[k];
-      if (!(bits & kCandidate)) continue;
-      ++(bits & kVertexFace ? out.vertex_face_candidates : out.edge_edge_candidates);
-      if (bits & kPasses)
-        (bits & kVertexFace ? out.vertex_face : out.edge_edge).emplace_back(list[k].first, list[k].second);
+    for (const Part& part : parts) {
+      const FeaturePairs& f = part.found;
+      out.vertex_face.insert(out.vertex_face.end(), f.vertex_face.begin(), f.vertex_face.end());
+      out.edge_edge.insert(out.edge_edge.end(), f.edge_edge.begin(), f.edge_edge.end());
+      out.vertex_face_candidates += f.vertex_face_candidates;
+      out.edge_edge_candidates += f.edge_edge_candidates;
+      if (seen)
+        for (int k : part.overlapping) seen->push_back(list[k]);
     }
   };
   if (dirty) {
-    scan(entries_, [&](const Entry& e) { return e.is_alive && has_flagged(*dirty, e.quad); });
+    scan(
+        entries_, [&](const Entry& e) { return e.is_alive && has_flagged(*dirty, e.quad); }, nullptr);
   } else {
     std::vector<char> grew(n, 1);
     size_t grew_count = n;
@@ -268,15 +277,19 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
       grew_count = grown;
     }
     if (grew_count * kPartialSelectShare < n) {
-      scan(entries_, [&](const Entry& e) { return e.is_alive && has_flagged(grew, e.quad); });
-      scan(seen_, [&](const Entry& e) { return !has_flagged(grew, e.quad); });
+      scan(
+          entries_, [&](const Entry& e) { return e.is_alive && has_flagged(grew, e.quad); }, nullptr);
+      scan(
+          seen_, [&](const Entry& e) { return !has_flagged(grew, e.quad); }, nullptr);
     } else {
       // The whole list, the pairs whose boxes overlapped remembered with the boxes for the step's later selects.
-      scan(entries_, [](const Entry& e) { return e.is_alive; });
-      seen_box_ = now_;
       seen_.clear();
-      for (size_t k = 0; k < entries_.size(); ++k)
-        if (state[k] & kOverlaps) seen_.push_back(entries_[k]);
+      scan(
+          entries_, [](const Entry& e) { return e.is_alive; }, &seen_);
+      seen_box_.resize(n);
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
+        std::copy(now_.begin() + r.begin(), now_.begin() + r.end(), seen_box_.begin() + r.begin());
+      });
     }
   }
   std::sort(out.vertex_face.begin(), out.vertex_face.end());

@@ -1,19 +1,29 @@
 #include "weft/collide/tree.hpp"
 
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <numeric>
 
 namespace weft::collide {
 namespace {
 
-int split(int first, int count, int leaf_size, const std::vector<Vec3>& centroids, std::vector<int>& order,
-          std::vector<TreeNode>& nodes) {
-  const int index = static_cast<int>(nodes.size());
-  nodes.emplace_back();
+// Nodes of a subtree over `count` items: median splits make its shape depend on the count alone, so every
+// subtree's place in the pre-order array is known before it is built, and the two halves can be built at once.
+int subtree_nodes(int count, int leaf_size) {
+  return count <= leaf_size ? 1 : 1 + subtree_nodes(count / 2, leaf_size) + subtree_nodes(count - count / 2, leaf_size);
+}
+
+// Items per subtree above which its two halves are built in parallel.
+constexpr int kParallelItems = 2048;
+
+void split(int index, int first, int count, int leaf_size, const std::vector<Vec3>& centroids, std::vector<int>& order,
+           std::vector<TreeNode>& nodes) {
+  TreeNode& node = nodes[index];
   if (count <= leaf_size) {
-    nodes[index].first = first;
-    nodes[index].count = count;
-    return index;
+    node.first = first;
+    node.count = count;
+    return;
   }
   Box3 spread;
   for (int k = first; k < first + count; ++k) spread.extend(centroids[order[k]]);
@@ -24,11 +34,16 @@ int split(int first, int count, int leaf_size, const std::vector<Vec3>& centroid
                    [&](int a, int b) {
                      return centroids[a][axis] != centroids[b][axis] ? centroids[a][axis] < centroids[b][axis] : a < b;
                    });
-  const int left = split(first, half, leaf_size, centroids, order, nodes);
-  const int right = split(first + half, count - half, leaf_size, centroids, order, nodes);
-  nodes[index].left = left;
-  nodes[index].right = right;
-  return index;
+  node.left = index + 1;
+  node.right = index + 1 + subtree_nodes(half, leaf_size);
+  const auto left = [&] { split(node.left, first, half, leaf_size, centroids, order, nodes); };
+  const auto right = [&] { split(node.right, first + half, count - half, leaf_size, centroids, order, nodes); };
+  if (count > kParallelItems) {
+    tbb::parallel_invoke(left, right);  // disjoint ranges of order and of nodes
+  } else {
+    left();
+    right();
+  }
 }
 
 }  // namespace
@@ -37,9 +52,9 @@ std::vector<TreeNode> build_tree(const std::vector<Vec3>& centroids, int leaf_si
   const int n = static_cast<int>(centroids.size());
   order.resize(n);
   std::iota(order.begin(), order.end(), 0);
-  std::vector<TreeNode> nodes;
-  nodes.reserve(2 * (n / leaf_size + 1));
-  if (n > 0) split(0, n, leaf_size, centroids, order, nodes);
+  if (n == 0) return {};
+  std::vector<TreeNode> nodes(subtree_nodes(n, leaf_size));
+  split(0, 0, n, leaf_size, centroids, order, nodes);
   return nodes;
 }
 
