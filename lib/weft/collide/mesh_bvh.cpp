@@ -48,10 +48,9 @@ MeshBvh::MeshBvh(Tris triangles, const Vec3s& x) : triangles_(std::move(triangle
   // Per-triangle data is kept in tree order (slots), so a leaf's triangles sit side by side in memory.
   slot_triangles_.resize(n);
   for (int k = 0; k < n; ++k) slot_triangles_[k] = triangles_[order_[k]];
-  // Ownership: the first triangle (in slot order) that holds a vertex or an edge owns it.
-  std::vector<char> vertex_taken(x.size(), 0), edge_taken(edges_.size(), 0);
-  owned_vertices_.assign(n, {-1, -1, -1});
-  owned_edges_.assign(n, {-1, -1, -1});
+  // Ownership: the first triangle (in slot order) that holds a vertex or an edge owns it. Vertices and edges are
+  // stored (ranked) in the order of their owners, so the features a triangle owns sit next to it in memory and a
+  // traversal reads them in order.
   const auto edge_index = [&](int a, int b) {
     const Edge e{std::min(a, b), std::max(a, b)};
     const auto it = std::lower_bound(edges_.begin(), edges_.end(), e, [](const Edge& p, const Edge& q) {
@@ -59,17 +58,38 @@ MeshBvh::MeshBvh(Tris triangles, const Vec3s& x) : triangles_(std::move(triangle
     });
     return static_cast<int>(it - edges_.begin());
   };
+  const int vertex_count = static_cast<int>(x.size());
+  vertex_rank_.assign(vertex_count, -1);
+  edge_rank_.assign(edges_.size(), -1);
+  owned_vertex_start_.assign(1, 0);
+  owned_edge_start_.assign(1, 0);
   for (int k = 0; k < n; ++k) {
     const Tri& t = slot_triangles_[k];
     for (int c = 0; c < 3; ++c) {
-      if (!vertex_taken[t[c]]) owned_vertices_[k][c] = t[c];
-      vertex_taken[t[c]] = 1;
+      if (vertex_rank_[t[c]] < 0) {
+        vertex_rank_[t[c]] = static_cast<int>(vertex_at_.size());
+        vertex_at_.push_back(t[c]);
+      }
       const int e = edge_index(t[c], t[(c + 1) % 3]);
-      if (!edge_taken[e]) owned_edges_[k][c] = e;
-      edge_taken[e] = 1;
+      if (edge_rank_[e] < 0) {
+        edge_rank_[e] = static_cast<int>(edge_at_.size());
+        edge_at_.push_back(e);
+      }
     }
+    owned_vertex_start_.push_back(static_cast<int>(vertex_at_.size()));
+    owned_edge_start_.push_back(static_cast<int>(edge_at_.size()));
   }
-  const int vertex_count = static_cast<int>(x.size());
+  for (int v = 0; v < vertex_count; ++v)  // in no triangle: stored, never tested
+    if (vertex_rank_[v] < 0) {
+      vertex_rank_[v] = static_cast<int>(vertex_at_.size());
+      vertex_at_.push_back(v);
+    }
+  for (int e : edge_at_) {
+    ranked_edges_.push_back(edges_[e]);
+    edge_end_ranks_.push_back({vertex_rank_[edges_[e][0]], vertex_rank_[edges_[e][1]]});
+  }
+  for (const Tri& t : slot_triangles_)
+    slot_corner_ranks_.push_back({vertex_rank_[t[0]], vertex_rank_[t[1]], vertex_rank_[t[2]]});
   incidence(edges_, vertex_count, vertex_edge_start_, vertex_edges_);
   incidence(slot_triangles_, vertex_count, vertex_slot_start_, vertex_slots_);
   vertex_box_.resize(x.size());
@@ -79,51 +99,52 @@ MeshBvh::MeshBvh(Tris triangles, const Vec3s& x) : triangles_(std::move(triangle
 }
 
 void MeshBvh::refit(const Vec3s& x, double pad) {
-  for (size_t v = 0; v < x.size(); ++v) vertex_box_[v] = Box3(x[v].array() - pad, x[v].array() + pad);
+  for (size_t v = 0; v < x.size(); ++v) vertex_box_[vertex_rank_[v]] = Box3(x[v].array() - pad, x[v].array() + pad);
   refit_nodes();
 }
 
 void MeshBvh::refit(const Vec3s& x0, const Vec3s& x1, double pad) {
   for (size_t v = 0; v < x0.size(); ++v)
-    vertex_box_[v] = Box3(x0[v].cwiseMin(x1[v]).array() - pad, x0[v].cwiseMax(x1[v]).array() + pad);
+    vertex_box_[vertex_rank_[v]] = Box3(x0[v].cwiseMin(x1[v]).array() - pad, x0[v].cwiseMax(x1[v]).array() + pad);
   refit_nodes();
 }
 
 void MeshBvh::refit(std::vector<Box3> vertex_boxes) {
-  vertex_box_ = std::move(vertex_boxes);
+  for (size_t v = 0; v < vertex_boxes.size(); ++v) vertex_box_[vertex_rank_[v]] = vertex_boxes[v];
   refit_nodes();
 }
 
 void MeshBvh::refit(const std::vector<int>& vertices, const std::vector<Box3>& boxes) {
-  for (size_t k = 0; k < vertices.size(); ++k) vertex_box_[vertices[k]] = boxes[k];
+  for (size_t k = 0; k < vertices.size(); ++k) vertex_box_[vertex_rank_[vertices[k]]] = boxes[k];
   std::vector<char> changed(slot_triangles_.size(), 0);
   for (int v : vertices) {
-    for (int k = vertex_edge_start_[v]; k < vertex_edge_start_[v + 1]; ++k) {
-      const Edge& e = edges_[vertex_edges_[k]];
-      edge_box_[vertex_edges_[k]] = vertex_box_[e[0]].merged(vertex_box_[e[1]]);
-    }
+    for (int k = vertex_edge_start_[v]; k < vertex_edge_start_[v + 1]; ++k) edge_fit(edge_rank_[vertex_edges_[k]]);
     for (int k = vertex_slot_start_[v]; k < vertex_slot_start_[v + 1]; ++k) {
-      const Tri& t = slot_triangles_[vertex_slots_[k]];
-      triangle_box_[vertex_slots_[k]] = vertex_box_[t[0]].merged(vertex_box_[t[1]]).merged(vertex_box_[t[2]]);
+      triangle_fit(vertex_slots_[k]);
       changed[vertex_slots_[k]] = 1;
     }
   }
   fit_boxes(triangle_box_, changed, nodes_);
 }
 
+void MeshBvh::edge_fit(int rank) {
+  edge_box_[rank] = vertex_box_[edge_end_ranks_[rank][0]].merged(vertex_box_[edge_end_ranks_[rank][1]]);
+}
+
+void MeshBvh::triangle_fit(int slot) {
+  const std::array<int, 3>& c = slot_corner_ranks_[slot];
+  triangle_box_[slot] = vertex_box_[c[0]].merged(vertex_box_[c[1]]).merged(vertex_box_[c[2]]);
+}
+
 void MeshBvh::refit_nodes() {
-  const auto edge_boxes = [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t e = r.begin(); e < r.end(); ++e)
-      edge_box_[e] = vertex_box_[edges_[e][0]].merged(vertex_box_[edges_[e][1]]);
-  };
-  const auto triangle_boxes = [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t f = r.begin(); f < r.end(); ++f) {
-      const Tri& t = slot_triangles_[f];
-      triangle_box_[f] = vertex_box_[t[0]].merged(vertex_box_[t[1]]).merged(vertex_box_[t[2]]);
-    }
-  };
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, edges_.size(), 4096), edge_boxes);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, slot_triangles_.size(), 4096), triangle_boxes);
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(edges_.size()), 4096),
+                    [&](const tbb::blocked_range<int>& r) {
+                      for (int e = r.begin(); e < r.end(); ++e) edge_fit(e);
+                    });
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(slot_triangles_.size()), 4096),
+                    [&](const tbb::blocked_range<int>& r) {
+                      for (int f = r.begin(); f < r.end(); ++f) triangle_fit(f);
+                    });
   fit_boxes(triangle_box_, nodes_);
 }
 
@@ -135,31 +156,32 @@ struct MeshBvh::Visit {
   const PairTest& edge_edge;
   FeaturePairs out;
 
-  void vertex_against(int p, int f) {
-    if (p < 0 || has_vertex(bvh.slot_triangles_[f], p) || !touch(bvh.vertex_box_[p], bvh.triangle_box_[f])) return;
+  void vertex_against(int rank, int f) {  // the vertex of that rank against triangle f
+    const int p = bvh.vertex_at_[rank];
+    if (has_vertex(bvh.slot_triangles_[f], p) || !touch(bvh.vertex_box_[rank], bvh.triangle_box_[f])) return;
     ++out.vertex_face_candidates;
     if (vertex_face(p, bvh.order_[f])) out.vertex_face.emplace_back(p, bvh.order_[f]);
   }
 
   void triangles(int f, int g) {
     if (!touch(bvh.triangle_box_[f], bvh.triangle_box_[g])) return;
-    for (int p : bvh.owned_vertices_[f]) vertex_against(p, g);
-    for (int p : bvh.owned_vertices_[g]) vertex_against(p, f);
-    // Only edges whose boxes reach the other triangle can meet its edges.
+    for (int r = bvh.owned_vertex_start_[f]; r < bvh.owned_vertex_start_[f + 1]; ++r) vertex_against(r, g);
+    for (int r = bvh.owned_vertex_start_[g]; r < bvh.owned_vertex_start_[g + 1]; ++r) vertex_against(r, f);
+    // Only edges whose boxes reach the other triangle can meet its edges (edges by rank).
     int near_f[3], near_g[3], nf = 0, ng = 0;
-    for (int a : bvh.owned_edges_[f])
-      if (a >= 0 && touch(bvh.edge_box_[a], bvh.triangle_box_[g])) near_f[nf++] = a;
+    for (int a = bvh.owned_edge_start_[f]; a < bvh.owned_edge_start_[f + 1]; ++a)
+      if (touch(bvh.edge_box_[a], bvh.triangle_box_[g])) near_f[nf++] = a;
     if (nf == 0) return;
-    for (int b : bvh.owned_edges_[g])
-      if (b >= 0 && touch(bvh.edge_box_[b], bvh.triangle_box_[f])) near_g[ng++] = b;
+    for (int b = bvh.owned_edge_start_[g]; b < bvh.owned_edge_start_[g + 1]; ++b)
+      if (touch(bvh.edge_box_[b], bvh.triangle_box_[f])) near_g[ng++] = b;
     for (int ia = 0; ia < nf; ++ia) {
-      const int a = near_f[ia];
-      const Edge& ea = bvh.edges_[a];
+      const int ra = near_f[ia];
+      const Edge& ea = bvh.ranked_edges_[ra];
       for (int ib = 0; ib < ng; ++ib) {
-        const int b = near_g[ib];
-        const Edge& eb = bvh.edges_[b];
-        if (shares_vertex(ea, eb) || !touch(bvh.edge_box_[a], bvh.edge_box_[b])) continue;
+        const int rb = near_g[ib];
+        if (shares_vertex(ea, bvh.ranked_edges_[rb]) || !touch(bvh.edge_box_[ra], bvh.edge_box_[rb])) continue;
         ++out.edge_edge_candidates;
+        const int a = bvh.edge_at_[ra], b = bvh.edge_at_[rb];
         if (edge_edge(std::min(a, b), std::max(a, b))) out.edge_edge.emplace_back(std::min(a, b), std::max(a, b));
       }
     }
@@ -190,6 +212,7 @@ struct MeshBvh::VertexQuery {
   };
   std::vector<Face> faces;
   std::vector<Side> sides;
+  Box3 box_v;  ///< the query vertex's
 
   // Whether v is the smallest dirty vertex of the pair's four.
   bool is_first(int v, int a, int b, int c, int d) const {
@@ -201,7 +224,8 @@ struct MeshBvh::VertexQuery {
   void run(int v, std::vector<int>& stack) {
     faces.clear();
     sides.clear();
-    Box3 reach = bvh.vertex_box_[v];
+    box_v = bvh.vertex_box_[bvh.vertex_rank_[v]];
+    Box3 reach = box_v;
     for (int k = bvh.vertex_slot_start_[v]; k < bvh.vertex_slot_start_[v + 1]; ++k) {
       const int f = bvh.vertex_slots_[k];
       faces.push_back({bvh.slot_triangles_[f], bvh.triangle_box_[f], f});
@@ -209,7 +233,7 @@ struct MeshBvh::VertexQuery {
     }
     for (int k = bvh.vertex_edge_start_[v]; k < bvh.vertex_edge_start_[v + 1]; ++k) {
       const int a = bvh.vertex_edges_[k];
-      sides.push_back({bvh.edges_[a], bvh.edge_box_[a], a});
+      sides.push_back({bvh.edges_[a], bvh.edge_box_[bvh.edge_rank_[a]], a});
     }
     stack.assign(1, 0);
     while (!stack.empty()) {
@@ -229,25 +253,25 @@ struct MeshBvh::VertexQuery {
   void against(int v, int g, const Box3& reach) {
     const Tri& tg = bvh.slot_triangles_[g];
     const Box3& box_g = bvh.triangle_box_[g];
-    if (touch(bvh.vertex_box_[v], box_g) && !has_vertex(tg, v) && is_first(v, v, tg[0], tg[1], tg[2])) {
+    if (touch(box_v, box_g) && !has_vertex(tg, v) && is_first(v, v, tg[0], tg[1], tg[2])) {
       ++out.vertex_face_candidates;
       if (vertex_face(v, bvh.order_[g])) out.vertex_face.emplace_back(v, bvh.order_[g]);
     }
-    for (int p : bvh.owned_vertices_[g]) {
-      if (p < 0) continue;
-      const Box3& box_p = bvh.vertex_box_[p];
+    for (int r = bvh.owned_vertex_start_[g]; r < bvh.owned_vertex_start_[g + 1]; ++r) {
+      const Box3& box_p = bvh.vertex_box_[r];
       if (!touch(box_p, reach)) continue;
+      const int p = bvh.vertex_at_[r];
       for (const Face& f : faces) {
         if (!touch(box_p, f.box) || has_vertex(f.t, p) || !is_first(v, p, f.t[0], f.t[1], f.t[2])) continue;
         ++out.vertex_face_candidates;
         if (vertex_face(p, bvh.order_[f.slot])) out.vertex_face.emplace_back(p, bvh.order_[f.slot]);
       }
     }
-    for (int b : bvh.owned_edges_[g]) {
-      if (b < 0) continue;
-      const Edge& eb = bvh.edges_[b];
-      const Box3& box_b = bvh.edge_box_[b];
+    for (int r = bvh.owned_edge_start_[g]; r < bvh.owned_edge_start_[g + 1]; ++r) {
+      const Box3& box_b = bvh.edge_box_[r];
       if (!touch(box_b, reach)) continue;
+      const Edge& eb = bvh.ranked_edges_[r];
+      const int b = bvh.edge_at_[r];
       for (const Side& a : sides) {
         if (!touch(a.box, box_b) || shares_vertex(a.e, eb) || !is_first(v, a.e[0], a.e[1], eb[0], eb[1])) continue;
         ++out.edge_edge_candidates;
@@ -277,7 +301,7 @@ FeaturePairs MeshBvh::pairs(const PairTest& vertex_face, const PairTest& edge_ed
       if ((*dirty)[v]) queries.push_back(v);
     constexpr size_t kChunk = 4;  // queries per task, fixed
     std::vector<VertexQuery> runs((queries.size() + kChunk - 1) / kChunk,
-                                  VertexQuery{*this, vertex_face, edge_edge, *dirty, {}, {}, {}});
+                                  VertexQuery{*this, vertex_face, edge_edge, *dirty, {}, {}, {}, {}});
     tbb::parallel_for(size_t(0), runs.size(), [&](size_t c) {
       std::vector<int> stack;
       for (size_t q = c * kChunk; q < std::min(queries.size(), (c + 1) * kChunk); ++q) runs[c].run(queries[q], stack);

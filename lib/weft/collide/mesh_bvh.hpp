@@ -63,17 +63,25 @@ class MeshBvh {
   struct VertexQuery;
   void refit_nodes();
 
+  void edge_fit(int rank);      ///< the box of the edge of that rank, from its vertices' boxes
+  void triangle_fit(int slot);  ///< the box of the triangle in that slot, from its vertices' boxes
+
   Tris triangles_;  ///< by index, as given
   std::vector<Edge> edges_;
   std::vector<int> order_;  ///< triangle index per slot (position in tree order)
   // Per slot:
   Tris slot_triangles_;
-  std::vector<std::array<int, 3>> owned_edges_;     ///< edge indices the triangle owns (-1: none)
-  std::vector<std::array<int, 3>> owned_vertices_;  ///< vertices it owns (-1: none)
+  std::vector<std::array<int, 3>> slot_corner_ranks_;  ///< its vertices' ranks
   std::vector<Box3> triangle_box_;
-  // Per vertex and per edge:
-  std::vector<Box3> vertex_box_, edge_box_;
-  std::vector<TreeNode> nodes_;  ///< pre-order: a child's index is larger than its parent's
+  // The vertices and the edges, ranked in the order of the slots that own them: slot k owns the vertices of ranks
+  // [owned_vertex_start_[k], owned_vertex_start_[k + 1]), and so for edges.
+  std::vector<int> owned_vertex_start_, owned_edge_start_;
+  std::vector<int> vertex_rank_, edge_rank_;        ///< per index
+  std::vector<int> vertex_at_, edge_at_;            ///< per rank, the index
+  std::vector<Edge> ranked_edges_;                  ///< per rank, its vertices
+  std::vector<std::array<int, 2>> edge_end_ranks_;  ///< per rank, its vertices' ranks
+  std::vector<Box3> vertex_box_, edge_box_;         ///< per rank
+  std::vector<TreeNode> nodes_;                     ///< pre-order: a child's index is larger than its parent's
   // Per vertex, the edges and the slots that hold it: CSR offsets, then the indices.
   std::vector<int> vertex_edge_start_, vertex_edges_, vertex_slot_start_, vertex_slots_;
 };
