@@ -226,14 +226,21 @@ struct MeshBvh::VertexQuery {
     sides.clear();
     box_v = bvh.vertex_box_[bvh.vertex_rank_[v]];
     Box3 reach = box_v;
+    // A triangle or an edge with a smaller dirty vertex than v takes its pairs in that vertex's query, so is left out
+    // of v's, and out of the box the query searches.
+    const auto taken_before = [&](int u) { return u < v && dirty[u]; };
     for (int k = bvh.vertex_slot_start_[v]; k < bvh.vertex_slot_start_[v + 1]; ++k) {
       const int f = bvh.vertex_slots_[k];
-      faces.push_back({bvh.slot_triangles_[f], bvh.triangle_box_[f], f});
+      const Tri& t = bvh.slot_triangles_[f];
+      if (taken_before(t[0]) || taken_before(t[1]) || taken_before(t[2])) continue;
+      faces.push_back({t, bvh.triangle_box_[f], f});
       reach.extend(bvh.triangle_box_[f]);
     }
     for (int k = bvh.vertex_edge_start_[v]; k < bvh.vertex_edge_start_[v + 1]; ++k) {
       const int a = bvh.vertex_edges_[k];
+      if (taken_before(bvh.edges_[a][0]) || taken_before(bvh.edges_[a][1])) continue;
       sides.push_back({bvh.edges_[a], bvh.edge_box_[bvh.edge_rank_[a]], a});
+      reach.extend(sides.back().box);
     }
     stack.assign(1, 0);
     while (!stack.empty()) {
