@@ -109,7 +109,7 @@ void MeshBvh::refit(const Vec3s& x0, const Vec3s& x1, double pad) {
   refit_nodes();
 }
 
-void MeshBvh::refit(std::vector<Box3> vertex_boxes) {
+void MeshBvh::refit(const std::vector<Box3>& vertex_boxes) {
   for (size_t v = 0; v < vertex_boxes.size(); ++v) vertex_box_[vertex_rank_[v]] = vertex_boxes[v];
   refit_nodes();
 }

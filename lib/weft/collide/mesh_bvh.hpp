@@ -45,7 +45,7 @@ class MeshBvh {
   /// Each vertex's box holds its straight path from x0 to x1, grown by `pad`.
   void refit(const Vec3s& x0, const Vec3s& x1, double pad);
   /// Given boxes, one per vertex.
-  void refit(std::vector<Box3> vertex_boxes);
+  void refit(const std::vector<Box3>& vertex_boxes);
   /// New boxes for a few vertices only (`boxes[k]` for vertex `vertices[k]`): they cost their edges and triangles
   /// and the node boxes, not every primitive.
   void refit(const std::vector<int>& vertices, const std::vector<Box3>& boxes);

@@ -149,7 +149,7 @@ Box3 PairCache::room_box(size_t i) const {
 void PairCache::fit_rooms() {
   std::vector<Box3> boxes(room_.size());
   for (size_t i = 0; i < room_.size(); ++i) boxes[i] = room_box(i);
-  bvh_.refit(std::move(boxes));
+  bvh_.refit(boxes);
 }
 
 void PairCache::search(const std::vector<char>* left) {
@@ -232,7 +232,7 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
     std::vector<int> overlapping;
   };
   constexpr size_t kChunk = 512;
-  const auto scan = [&](const std::vector<Entry>& list, const auto& look_at, std::vector<Entry>* seen) {
+  const auto scan = [&](const std::vector<Entry>& list, std::vector<Entry>* seen, const auto& look_at) {
     std::vector<Part> parts((list.size() + kChunk - 1) / kChunk);
     tbb::parallel_for(size_t(0), parts.size(), [&](size_t c) {
       Part& part = parts[c];
@@ -262,8 +262,7 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
     }
   };
   if (dirty) {
-    scan(
-        entries_, [&](const Entry& e) { return e.is_alive && has_flagged(*dirty, e.quad); }, nullptr);
+    scan(entries_, nullptr, [&](const Entry& e) { return e.is_alive && has_flagged(*dirty, e.quad); });
   } else {
     std::vector<char> grew(n, 1);
     size_t grew_count = n;
@@ -277,19 +276,13 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
       grew_count = grown;
     }
     if (grew_count * kPartialSelectShare < n) {
-      scan(
-          entries_, [&](const Entry& e) { return e.is_alive && has_flagged(grew, e.quad); }, nullptr);
-      scan(
-          seen_, [&](const Entry& e) { return !has_flagged(grew, e.quad); }, nullptr);
+      scan(entries_, nullptr, [&](const Entry& e) { return e.is_alive && has_flagged(grew, e.quad); });
+      scan(seen_, nullptr, [&](const Entry& e) { return !has_flagged(grew, e.quad); });
     } else {
       // The whole list, the pairs whose boxes overlapped remembered with the boxes for the step's later selects.
       seen_.clear();
-      scan(
-          entries_, [](const Entry& e) { return e.is_alive; }, &seen_);
-      seen_box_.resize(n);
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
-        std::copy(now_.begin() + r.begin(), now_.begin() + r.end(), seen_box_.begin() + r.begin());
-      });
+      scan(entries_, &seen_, [](const Entry& e) { return e.is_alive; });
+      seen_box_ = now_;
     }
   }
   std::sort(out.vertex_face.begin(), out.vertex_face.end());
