@@ -158,6 +158,20 @@ TEST(IntersectionAudit, AFlatSheetHasNone) {
   EXPECT_GT(r.candidate_pairs, 0);  // boxes of triangles a row apart touch: the exact test did run
 }
 
+TEST(IntersectionAudit, RefitToNewPositionsEqualsABuildAtThem) {
+  // Built with the vertical sheet lifted clear of the other, then audited where it crosses it, and back.
+  const CrossingSheets s(12);
+  Vec3s apart = s.x;
+  for (size_t i = apart.size() / 2; i < apart.size(); ++i) apart[i].y() += 2.0;
+  IntersectionAudit audit(apart, s.triangles);
+  EXPECT_EQ(audit.run(apart).intersecting_pairs, 0);
+  const AuditReport crossing = audit.run(s.x), built = audit_self_intersections(s.x, s.triangles);
+  EXPECT_GT(built.intersecting_pairs, 8);
+  EXPECT_EQ(crossing.pairs, built.pairs);
+  EXPECT_EQ(crossing.candidate_pairs, built.candidate_pairs);
+  EXPECT_EQ(audit.run(apart).intersecting_pairs, 0);
+}
+
 TEST(IntersectionAudit, SameAnswerAtAnyThreadCount) {
   const CrossingSheets s(24);
   AuditReport one, two;

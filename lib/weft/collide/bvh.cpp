@@ -1,5 +1,6 @@
 #include "weft/collide/bvh.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -7,45 +8,29 @@
 
 namespace weft::collide {
 
-Bvh::Bvh(std::vector<Box3> boxes) : boxes_(std::move(boxes)) { build_tree(); }
-
-Bvh::Bvh(const Vec3s& x, const Tris& triangles, double pad) {
-  boxes_.resize(triangles.size());
-  for (size_t f = 0; f < triangles.size(); ++f) {
-    Box3 b;
-    for (int k = 0; k < 3; ++k) b.extend(x[triangles[f][k]]);
-    b.min().array() -= pad;
-    b.max().array() += pad;
-    boxes_[f] = b;
-  }
-  build_tree();
-}
-
-void Bvh::build_tree() {
-  const int n = static_cast<int>(boxes_.size());
+Bvh::Bvh(const Vec3s& x, const Tris& triangles) {
+  const int n = static_cast<int>(triangles.size());
   std::vector<Vec3> centroids(n);
-  for (int f = 0; f < n; ++f) centroids[f] = boxes_[f].center();
-  nodes_ = collide::build_tree(centroids, kLeafSize, order_);
-  std::vector<Box3> by_position(n);
-  for (int k = 0; k < n; ++k) by_position[k] = boxes_[order_[k]];
-  fit_boxes(by_position, nodes_);
+  for (int f = 0; f < n; ++f) centroids[f] = (x[triangles[f][0]] + x[triangles[f][1]] + x[triangles[f][2]]) / 3.0;
+  nodes_ = build_tree(centroids, kLeafSize, order_);
+  slot_triangles_.resize(n);
+  for (int k = 0; k < n; ++k) slot_triangles_[k] = triangles[order_[k]];
+  boxes_.resize(n);
+  refit(x, 0.0);
 }
 
-void Bvh::query(const Box3& box, std::vector<int>& out) const {
-  if (nodes_.empty()) return;
-  std::vector<int> stack = {0};
-  while (!stack.empty()) {
-    const TreeNode& n = nodes_[stack.back()];
-    stack.pop_back();
-    if (!touch(n.box, box)) continue;
-    if (n.left < 0) {
-      for (int i = n.first; i < n.first + n.count; ++i)
-        if (touch(boxes_[order_[i]], box)) out.push_back(order_[i]);
-      continue;
+void Bvh::refit(const Vec3s& x, double pad) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, boxes_.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t k = r.begin(); k < r.end(); ++k) {
+      const Tri& t = slot_triangles_[k];
+      Box3 b;
+      for (int c = 0; c < 3; ++c) b.extend(x[t[c]]);
+      b.min().array() -= pad;
+      b.max().array() += pad;
+      boxes_[k] = b;
     }
-    stack.push_back(n.right);
-    stack.push_back(n.left);
-  }
+  });
+  fit_boxes(boxes_, nodes_);
 }
 
 std::vector<std::pair<int, int>> Bvh::overlapping_pairs(const std::function<bool(int, int)>& keep) const {
@@ -56,8 +41,9 @@ std::vector<std::pair<int, int>> Bvh::overlapping_pairs(const std::function<bool
     run_task(
         nodes_, tasks[t], [](int, int) { return false; },
         [&](int i, int j) {
+          if (!touch(boxes_[i], boxes_[j])) return;
           const int f = std::min(order_[i], order_[j]), g = std::max(order_[i], order_[j]);
-          if (touch(boxes_[f], boxes_[g]) && (!keep || keep(f, g))) found[t].emplace_back(f, g);
+          if (!keep || keep(f, g)) found[t].emplace_back(f, g);
         });
   });
   std::vector<std::pair<int, int>> out;

@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 
@@ -90,7 +91,7 @@ MeshBvh::MeshBvh(Tris triangles, const Vec3s& x) : triangles_(std::move(triangle
   }
   for (const Tri& t : slot_triangles_)
     slot_corner_ranks_.push_back({vertex_rank_[t[0]], vertex_rank_[t[1]], vertex_rank_[t[2]]});
-  incidence(edges_, vertex_count, vertex_edge_start_, vertex_edges_);
+  incidence(ranked_edges_, vertex_count, vertex_edge_start_, vertex_edge_ranks_);
   incidence(slot_triangles_, vertex_count, vertex_slot_start_, vertex_slots_);
   vertex_box_.resize(x.size());
   edge_box_.resize(edges_.size());
@@ -116,15 +117,22 @@ void MeshBvh::refit(const std::vector<Box3>& vertex_boxes) {
 
 void MeshBvh::refit(const std::vector<int>& vertices, const std::vector<Box3>& boxes) {
   for (size_t k = 0; k < vertices.size(); ++k) vertex_box_[vertex_rank_[vertices[k]]] = boxes[k];
-  std::vector<char> changed(slot_triangles_.size(), 0);
-  for (int v : vertices) {
-    for (int k = vertex_edge_start_[v]; k < vertex_edge_start_[v + 1]; ++k) edge_fit(edge_rank_[vertex_edges_[k]]);
-    for (int k = vertex_slot_start_[v]; k < vertex_slot_start_[v + 1]; ++k) {
-      triangle_fit(vertex_slots_[k]);
-      changed[vertex_slots_[k]] = 1;
-    }
-  }
-  fit_boxes(triangle_box_, changed, nodes_);
+  // Edges on one side, triangles and nodes on the other, side by side: each fit is a few scattered reads, which two
+  // cores' caches serve faster than one. An edge or triangle of two moved vertices is fit twice, to the same box.
+  tbb::parallel_invoke(
+      [&] {
+        for (int v : vertices)
+          for (int k = vertex_edge_start_[v]; k < vertex_edge_start_[v + 1]; ++k) edge_fit(vertex_edge_ranks_[k]);
+      },
+      [&] {
+        std::vector<char> changed(slot_triangles_.size(), 0);
+        for (int v : vertices)
+          for (int k = vertex_slot_start_[v]; k < vertex_slot_start_[v + 1]; ++k) {
+            triangle_fit(vertex_slots_[k]);
+            changed[vertex_slots_[k]] = 1;
+          }
+        fit_boxes(triangle_box_, changed, nodes_);
+      });
 }
 
 void MeshBvh::edge_fit(int rank) {
@@ -237,9 +245,10 @@ struct MeshBvh::VertexQuery {
       reach.extend(bvh.triangle_box_[f]);
     }
     for (int k = bvh.vertex_edge_start_[v]; k < bvh.vertex_edge_start_[v + 1]; ++k) {
-      const int a = bvh.vertex_edges_[k];
-      if (taken_before(bvh.edges_[a][0]) || taken_before(bvh.edges_[a][1])) continue;
-      sides.push_back({bvh.edges_[a], bvh.edge_box_[bvh.edge_rank_[a]], a});
+      const int r = bvh.vertex_edge_ranks_[k];
+      const Edge& e = bvh.ranked_edges_[r];
+      if (taken_before(e[0]) || taken_before(e[1])) continue;
+      sides.push_back({e, bvh.edge_box_[r], bvh.edge_at_[r]});
       reach.extend(sides.back().box);
     }
     stack.assign(1, 0);

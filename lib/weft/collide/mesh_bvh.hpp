@@ -82,8 +82,8 @@ class MeshBvh {
   std::vector<std::array<int, 2>> edge_end_ranks_;  ///< per rank, its vertices' ranks
   std::vector<Box3> vertex_box_, edge_box_;         ///< per rank
   std::vector<TreeNode> nodes_;                     ///< pre-order: a child's index is larger than its parent's
-  // Per vertex, the edges and the slots that hold it: CSR offsets, then the indices.
-  std::vector<int> vertex_edge_start_, vertex_edges_, vertex_slot_start_, vertex_slots_;
+  // Per vertex, the edges (by rank) and the slots that hold it: CSR offsets, then the ranks or slots.
+  std::vector<int> vertex_edge_start_, vertex_edge_ranks_, vertex_slot_start_, vertex_slots_;
 };
 
 }  // namespace weft::collide

@@ -201,12 +201,21 @@ void PairCache::search(const std::vector<char>* left) {
 void PairCache::add(const FeaturePairs& found) {
   const Tris& triangles = bvh_.triangles();
   const std::vector<Edge>& edges = bvh_.edges();
-  for (const auto& [p, f] : found.vertex_face) {
-    const Tri& t = triangles[f];
-    entries_.push_back({p, f, true, {p, t[0], t[1], t[2]}, true});
-  }
-  for (const auto& [i, j] : found.edge_edge)
-    entries_.push_back({i, j, false, {edges[i][0], edges[i][1], edges[j][0], edges[j][1]}, true});
+  const size_t start = entries_.size(), faces = found.vertex_face.size();
+  const auto entry = [&](size_t k) -> Entry {
+    if (k < faces) {
+      const auto& [p, f] = found.vertex_face[k];
+      const Tri& t = triangles[f];
+      return {p, f, true, {p, t[0], t[1], t[2]}, true};
+    }
+    const auto& [i, j] = found.edge_edge[k - faces];
+    return {i, j, false, {edges[i][0], edges[i][1], edges[j][0], edges[j][1]}, true};
+  };
+  entries_.resize(start + faces + found.edge_edge.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, entries_.size() - start, 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t k = r.begin(); k < r.end(); ++k) entries_[start + k] = entry(k);
+                    });
 }
 
 void PairCache::compact() {

@@ -1,5 +1,8 @@
 #include "weft/collide/repulsions.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -79,23 +82,30 @@ std::vector<Pair> close_pairs(PairCache& cache, const Vec3s& x, const Vec3s& v, 
         return near(segment_gap(x, a, b, s),
                     (1.0 - s.s) * v[a[0]] + s.s * v[a[1]] - (1.0 - s.u) * v[b[0]] - s.u * v[b[1]]);
       });
-  std::vector<Pair> pairs;
-  for (const auto& [p, f] : found.vertex_face) {
-    const Tri& t = triangles[f];
-    const TrianglePoint c = face_point(p, f);
-    const Vec3 face = unit_or((x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]), Vec3::UnitY());
-    const Vec3 n = unit_or(x[p] - c.point, (x[p] - c.point).dot(face) >= 0.0 ? face : Vec3(-face));
-    pairs.push_back({{{p, t[0], t[1], t[2]}, {1.0, -c.barycentric[0], -c.barycentric[1], -c.barycentric[2]}, n},
-                     (x[p] - c.point).norm(),
-                     true});
-  }
-  for (const auto& [i, j] : found.edge_edge) {
+  // Each pair's frame at x, in parallel into its place: the list keeps the select's order.
+  const size_t faces = found.vertex_face.size();
+  const auto pair = [&](size_t k) -> Pair {
+    if (k < faces) {
+      const auto& [p, f] = found.vertex_face[k];
+      const Tri& t = triangles[f];
+      const TrianglePoint c = face_point(p, f);
+      const Vec3 face = unit_or((x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]), Vec3::UnitY());
+      const Vec3 n = unit_or(x[p] - c.point, (x[p] - c.point).dot(face) >= 0.0 ? face : Vec3(-face));
+      return {{{p, t[0], t[1], t[2]}, {1.0, -c.barycentric[0], -c.barycentric[1], -c.barycentric[2]}, n},
+              (x[p] - c.point).norm(),
+              true};
+    }
+    const auto& [i, j] = found.edge_edge[k - faces];
     const Edge &a = edges[i], &b = edges[j];
     const SegmentPoints s = edge_points(i, j);
     const Vec3 gap = segment_gap(x, a, b, s);
     const Vec3 n = unit_or(gap, unit_or((x[a[1]] - x[a[0]]).cross(x[b[1]] - x[b[0]]), Vec3::UnitY()));
-    pairs.push_back({{{a[0], a[1], b[0], b[1]}, {1.0 - s.s, s.s, -(1.0 - s.u), -s.u}, n}, gap.norm(), false});
-  }
+    return {{{a[0], a[1], b[0], b[1]}, {1.0 - s.s, s.s, -(1.0 - s.u), -s.u}, n}, gap.norm(), false};
+  };
+  std::vector<Pair> pairs(faces + found.edge_edge.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, pairs.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t k = r.begin(); k < r.end(); ++k) pairs[k] = pair(k);
+  });
   return pairs;
 }
 

@@ -4,13 +4,14 @@
 
 #include "weft/collide/collision_impulses.hpp"
 #include "weft/collide/impact_zones.hpp"
-#include "weft/collide/intersection_audit.hpp"
 #include "weft/collide/repulsions.hpp"
 
 namespace weft::sim {
 
 SelfContact::SelfContact(const model::ClothSystem& system)
-    : system_(system), cache_(system.triangles, system.rest, kMarginEdges * system.shortest_edge) {
+    : system_(system),
+      cache_(system.triangles, system.rest, kMarginEdges * system.shortest_edge),
+      audit_(system.rest, system.triangles) {
   mass_.resize(system.vertex_count);
   double friction_sum = 0.0;
   for (int i = 0; i < system.vertex_count; ++i) {
@@ -73,8 +74,6 @@ bool SelfContact::resolve(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v
   return false;
 }
 
-int SelfContact::intersections(const Vec3s& x) const {
-  return collide::audit_self_intersections(x, system_.triangles).intersecting_pairs;
-}
+int SelfContact::intersections(const Vec3s& x) const { return audit_.run(x).intersecting_pairs; }
 
 }  // namespace weft::sim

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "weft/collide/intersection_audit.hpp"
 #include "weft/collide/pair_cache.hpp"
 #include "weft/model/cloth_system.hpp"
 
@@ -48,7 +49,8 @@ class SelfContact {
  private:
   const model::ClothSystem& system_;
   collide::PairCache cache_;  ///< the hierarchy, built once over the rest shape, and its candidate pairs
-  std::vector<double> mass_;  ///< 0 for pinned vertices
+  mutable collide::IntersectionAudit audit_;  ///< its own hierarchy, over the rest shape too, refit per audit
+  std::vector<double> mass_;                  ///< 0 for pinned vertices
   double thickness_ = 0.0, stiffness_ = 0.0, friction_ = 0.0;
 };
 

@@ -293,15 +293,17 @@ std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
     if (why.empty()) why = "cloth-cloth collisions left";
     return false;
   };
+  Vec3s later, limited;  // the velocities at a later round's start, and after its strain limiting
   for (int round = 0; round < kSelfRounds; ++round) {
-    const Vec3s before = round == 0 ? start : v;
+    if (round > 0) later = v;
+    const Vec3s& before = round == 0 ? start : later;
     if (!resolve(round == 0 ? nullptr : &dirty)) return why;
     if (v == before) return {};  // no cloth-cloth contact, or none that the last round made
     if (round + 1 == kSelfRounds) break;
     touched.assign(n, 0);
     integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, pressed, touched, v,
                             contact_memory_.push);
-    const Vec3s limited = v;
+    limited = v;
     dirty.assign(n, 0);
     for (int i = 0; i < n; ++i) dirty[i] = touched[i] || v[i] != before[i];
     respond(t1, dt, dirty, v);
