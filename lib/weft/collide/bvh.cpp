@@ -39,9 +39,8 @@ std::vector<std::pair<int, int>> Bvh::overlapping_pairs(const std::function<bool
   std::vector<std::vector<std::pair<int, int>>> found(tasks.size());
   tbb::parallel_for(size_t(0), tasks.size(), [&](size_t t) {
     run_task(
-        nodes_, tasks[t], [](int, int) { return false; },
+        nodes_, tasks[t], [&](int i) -> const Box3& { return boxes_[i]; },
         [&](int i, int j) {
-          if (!touch(boxes_[i], boxes_[j])) return;
           const int f = std::min(order_[i], order_[j]), g = std::max(order_[i], order_[j]);
           if (!keep || keep(f, g)) found[t].emplace_back(f, g);
         });

@@ -5,6 +5,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
+#include <cstdint>
 
 namespace weft::collide {
 namespace {
@@ -171,8 +172,7 @@ struct MeshBvh::Visit {
     if (vertex_face(p, bvh.order_[f])) out.vertex_face.emplace_back(p, bvh.order_[f]);
   }
 
-  void triangles(int f, int g) {
-    if (!touch(bvh.triangle_box_[f], bvh.triangle_box_[g])) return;
+  void triangles(int f, int g) {  // two triangles whose boxes overlap
     for (int r = bvh.owned_vertex_start_[f]; r < bvh.owned_vertex_start_[f + 1]; ++r) vertex_against(r, g);
     for (int r = bvh.owned_vertex_start_[g]; r < bvh.owned_vertex_start_[g + 1]; ++r) vertex_against(r, f);
     // Only edges whose boxes reach the other triangle can meet its edges (edges by rank).
@@ -261,8 +261,9 @@ struct MeshBvh::VertexQuery {
         stack.push_back(node.left);
         continue;
       }
-      for (int g = node.first; g < node.first + node.count; ++g)
-        if (touch(bvh.triangle_box_[g], reach)) against(v, g, reach);
+      uint64_t bits = 0;  // as in each_touching
+      for (int k = 0; k < node.count; ++k) bits |= uint64_t(touch(bvh.triangle_box_[node.first + k], reach)) << k;
+      for (; bits != 0; bits &= bits - 1) against(v, node.first + __builtin_ctzll(bits), reach);
     }
   }
 
@@ -277,23 +278,35 @@ struct MeshBvh::VertexQuery {
       const Box3& box_p = bvh.vertex_box_[r];
       if (!touch(box_p, reach)) continue;
       const int p = bvh.vertex_at_[r];
-      for (const Face& f : faces) {
-        if (!touch(box_p, f.box) || has_vertex(f.t, p) || !is_first(v, p, f.t[0], f.t[1], f.t[2])) continue;
+      each_touching(faces, box_p, [&](const Face& f) {
+        if (has_vertex(f.t, p) || !is_first(v, p, f.t[0], f.t[1], f.t[2])) return;
         ++out.vertex_face_candidates;
         if (vertex_face(p, bvh.order_[f.slot])) out.vertex_face.emplace_back(p, bvh.order_[f.slot]);
-      }
+      });
     }
     for (int r = bvh.owned_edge_start_[g]; r < bvh.owned_edge_start_[g + 1]; ++r) {
       const Box3& box_b = bvh.edge_box_[r];
       if (!touch(box_b, reach)) continue;
       const Edge& eb = bvh.ranked_edges_[r];
       const int b = bvh.edge_at_[r];
-      for (const Side& a : sides) {
-        if (!touch(a.box, box_b) || shares_vertex(a.e, eb) || !is_first(v, a.e[0], a.e[1], eb[0], eb[1])) continue;
+      each_touching(sides, box_b, [&](const Side& a) {
+        if (shares_vertex(a.e, eb) || !is_first(v, a.e[0], a.e[1], eb[0], eb[1])) return;
         ++out.edge_edge_candidates;
         const int lo = std::min(a.index, b), hi = std::max(a.index, b);
         if (edge_edge(lo, hi)) out.edge_edge.emplace_back(lo, hi);
-      }
+      });
+    }
+  }
+
+  // Calls visit(item) for each of `items` whose box touches `box`, in order. The tests go first, into bits, without
+  // a branch each: which of a vertex's few triangles or edges a box touches is hard to predict.
+  template <class Items, class Visit>
+  static void each_touching(const Items& items, const Box3& box, const Visit& visit) {
+    for (size_t base = 0; base < items.size(); base += 64) {
+      const size_t end = std::min(items.size(), base + 64);
+      uint64_t bits = 0;
+      for (size_t i = base; i < end; ++i) bits |= uint64_t(touch(items[i].box, box)) << (i - base);
+      for (; bits != 0; bits &= bits - 1) visit(items[base + __builtin_ctzll(bits)]);
     }
   }
 };
@@ -328,7 +341,8 @@ FeaturePairs MeshBvh::pairs(const PairTest& vertex_face, const PairTest& edge_ed
   std::vector<Visit> visits(tasks.size(), Visit{*this, vertex_face, edge_edge, {}});
   tbb::parallel_for(size_t(0), tasks.size(), [&](size_t t) {
     run_task(
-        nodes_, tasks[t], [](int, int) { return false; }, [&](int i, int j) { visits[t].triangles(i, j); });
+        nodes_, tasks[t], [&](int i) -> const Box3& { return triangle_box_[i]; },
+        [&](int i, int j) { visits[t].triangles(i, j); });
   });
   return merged(visits);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The tree shared by the hierarchies of bvh.hpp and mesh_bvh.hpp: median splits of item centroids, node boxes
 // fitted bottom-up, and the split of a self-traversal into independent parallel tasks.
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -37,21 +38,38 @@ void fit_boxes(const std::vector<Box3>& by_position, const std::vector<char>& ch
 std::vector<std::pair<int, int>> traversal_tasks(const std::vector<TreeNode>& nodes);
 
 /// Runs one task of traversal_tasks: calls visit(i, j) for every pair of tree positions of two overlapping leaves
-/// (i < j within one leaf). `skip(a, b)` prunes a pair of nodes (a == b: a node with itself) before its boxes are
-/// compared. Between two nodes the larger box is split first (a leaf never splits).
-template <class Skip, class Visit>
-void run_task(const std::vector<TreeNode>& nodes, const std::pair<int, int>& task, const Skip& skip,
+/// (i < j within one leaf) whose boxes, box_of(i) and box_of(j), overlap. Between two nodes the larger box is split
+/// first (a leaf never splits).
+template <class BoxOf, class Visit>
+void run_task(const std::vector<TreeNode>& nodes, const std::pair<int, int>& task, const BoxOf& box_of,
               const Visit& visit) {
   struct Walk {
     const std::vector<TreeNode>& nodes;
-    const Skip& skip;
+    const BoxOf& box_of;
     const Visit& visit;
+    // The pairs of two leaves' items (or of one leaf's, i < j) whose boxes overlap: the tests first, into bits, as
+    // whether two neighbouring items' boxes overlap is hard to predict and a branch each would cost more.
+    void items(const TreeNode& na, const TreeNode& nb, bool is_same) const {
+      if (na.count * nb.count > 64) {
+        for (int i = na.first; i < na.first + na.count; ++i)
+          for (int j = is_same ? i + 1 : nb.first; j < nb.first + nb.count; ++j)
+            if (touch(box_of(i), box_of(j))) visit(i, j);
+        return;
+      }
+      uint64_t bits = 0;
+      for (int a = 0; a < na.count; ++a)
+        for (int b = is_same ? a + 1 : 0; b < nb.count; ++b)
+          bits |= uint64_t(touch(box_of(na.first + a), box_of(nb.first + b))) << (a * nb.count + b);
+      for (; bits != 0; bits &= bits - 1) {
+        const int k = __builtin_ctzll(bits);
+        visit(na.first + k / nb.count, nb.first + k % nb.count);
+      }
+    }
     void between(int a, int b) const {
       const TreeNode &na = nodes[a], &nb = nodes[b];
-      if (skip(a, b) || !touch(na.box, nb.box)) return;
+      if (!touch(na.box, nb.box)) return;
       if (na.left < 0 && nb.left < 0) {
-        for (int i = na.first; i < na.first + na.count; ++i)
-          for (int j = nb.first; j < nb.first + nb.count; ++j) visit(i, j);
+        items(na, nb, false);
       } else if (nb.left < 0 || (na.left >= 0 && na.box.volume() >= nb.box.volume())) {
         between(na.left, b);
         between(na.right, b);
@@ -62,10 +80,8 @@ void run_task(const std::vector<TreeNode>& nodes, const std::pair<int, int>& tas
     }
     void within(int node) const {
       const TreeNode& n = nodes[node];
-      if (skip(node, node)) return;
       if (n.left < 0) {
-        for (int i = n.first; i < n.first + n.count; ++i)
-          for (int j = i + 1; j < n.first + n.count; ++j) visit(i, j);
+        items(n, n, true);
         return;
       }
       within(n.left);
@@ -73,7 +89,7 @@ void run_task(const std::vector<TreeNode>& nodes, const std::pair<int, int>& tas
       between(n.left, n.right);
     }
   };
-  const Walk walk{nodes, skip, visit};
+  const Walk walk{nodes, box_of, visit};
   if (task.first == task.second)
     walk.within(task.first);
   else
