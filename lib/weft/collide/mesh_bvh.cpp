@@ -261,6 +261,7 @@ struct MeshBvh::VertexQuery {
         stack.push_back(node.left);
         continue;
       }
+      static_assert(kLeafSize <= 64, "a leaf's tests fill one word");
       uint64_t bits = 0;  // as in each_touching
       for (int k = 0; k < node.count; ++k) bits |= uint64_t(touch(bvh.triangle_box_[node.first + k], reach)) << k;
       for (; bits != 0; bits &= bits - 1) against(v, node.first + __builtin_ctzll(bits), reach);
