@@ -62,7 +62,7 @@ MeshBvh::MeshBvh(Tris triangles, const Vec3s& x) : triangles_(std::move(triangle
   };
   const int vertex_count = static_cast<int>(x.size());
   vertex_rank_.assign(vertex_count, -1);
-  edge_rank_.assign(edges_.size(), -1);
+  std::vector<int> edge_rank(edges_.size(), -1);  // per edge index, while ranking
   owned_vertex_start_.assign(1, 0);
   owned_edge_start_.assign(1, 0);
   for (int k = 0; k < n; ++k) {
@@ -73,8 +73,8 @@ MeshBvh::MeshBvh(Tris triangles, const Vec3s& x) : triangles_(std::move(triangle
         vertex_at_.push_back(t[c]);
       }
       const int e = edge_index(t[c], t[(c + 1) % 3]);
-      if (edge_rank_[e] < 0) {
-        edge_rank_[e] = static_cast<int>(edge_at_.size());
+      if (edge_rank[e] < 0) {
+        edge_rank[e] = static_cast<int>(edge_at_.size());
         edge_at_.push_back(e);
       }
     }

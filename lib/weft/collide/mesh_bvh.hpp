@@ -76,7 +76,7 @@ class MeshBvh {
   // The vertices and the edges, ranked in the order of the slots that own them: slot k owns the vertices of ranks
   // [owned_vertex_start_[k], owned_vertex_start_[k + 1]), and so for edges.
   std::vector<int> owned_vertex_start_, owned_edge_start_;
-  std::vector<int> vertex_rank_, edge_rank_;        ///< per index
+  std::vector<int> vertex_rank_;                    ///< per vertex index
   std::vector<int> vertex_at_, edge_at_;            ///< per rank, the index
   std::vector<Edge> ranked_edges_;                  ///< per rank, its vertices
   std::vector<std::array<int, 2>> edge_end_ranks_;  ///< per rank, its vertices' ranks
