@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -130,6 +131,42 @@ TEST(StrainLimit, VisitingOnlyEdgesAtChangedVerticesEqualsVisitingEveryEdge) {
   ASSERT_GT(report.sweeps, 10);
   EXPECT_EQ(report.sweeps, sweeps);
   EXPECT_EQ(report.corrected_edges, corrected);
+  EXPECT_EQ(touched, touched_all);
+  for (int i = 0; i < s.vertex_count; ++i) {
+    EXPECT_EQ(v[i], v_all[i]) << "vertex " << i;
+    EXPECT_EQ(push[i], push_all[i]) << "vertex " << i;
+  }
+}
+
+TEST(StrainLimit, LookingOnlyAtMovedVerticesEqualsLookingAtEveryEdge) {
+  // Velocities within the limit everywhere, then a few vertices changed (as cloth-cloth contact does): told which,
+  // the first sweep looks only at their edges and at those its own corrections reach, and agrees bit for bit with
+  // the call that looks at every edge.
+  const model::ClothSystem s = patch(13);
+  const double dt = 1e-3;
+  Vec3s normal(s.vertex_count, Vec3::Zero());
+  for (int i = 0; i < s.vertex_count; i += 3) normal[i] = Vec3::UnitY();
+  Vec3s within = wild_velocities(s.vertex_count, dt, s.shortest_edge, 5), no_push;
+  std::vector<char> ignored;
+  ASSERT_TRUE(limit_strain(s, s.rest, dt, 0.1, 500, {}, ignored, within, no_push).is_within);
+  const Vec3s kick = wild_velocities(s.vertex_count, dt, s.shortest_edge, 6);
+  std::vector<char> moved(s.vertex_count, 0);
+  Vec3s start = within;
+  for (int i = 0; i < s.vertex_count; i += 17) {
+    start[i] += kick[i];
+    moved[i] = 1;
+  }
+  Vec3s v_all = start, push_all(s.vertex_count, Vec3::Zero()), v = start, push(s.vertex_count, Vec3::Zero());
+  std::vector<char> touched_all, touched;
+  const StrainReport all = limit_strain(s, s.rest, dt, 0.1, 300, normal, touched_all, v_all, push_all);
+  const StrainReport some = limit_strain(s, s.rest, dt, 0.1, 300, normal, touched, v, push, &moved);
+  // The corrections spread beyond the moved vertices, over several sweeps.
+  ASSERT_GT(all.sweeps, 2);
+  ASSERT_GT(std::count(touched_all.begin(), touched_all.end(), 1), 2 * std::count(moved.begin(), moved.end(), 1));
+  EXPECT_TRUE(all.is_within);
+  EXPECT_EQ(some.is_within, all.is_within);
+  EXPECT_EQ(some.sweeps, all.sweeps);
+  EXPECT_EQ(some.corrected_edges, all.corrected_edges);
   EXPECT_EQ(touched, touched_all);
   for (int i = 0; i < s.vertex_count; ++i) {
     EXPECT_EQ(v[i], v_all[i]) << "vertex " << i;

@@ -20,7 +20,8 @@ Vec3 outside(const Vec3& dv, const Vec3s& contact_normal, int vertex) {
 }  // namespace
 
 StrainReport limit_strain(const model::ClothSystem& s, const Vec3s& x, double dt, double limit, int max_sweeps,
-                          const Vec3s& contact_normal, std::vector<char>& touched, Vec3s& v, Vec3s& push) {
+                          const Vec3s& contact_normal, std::vector<char>& touched, Vec3s& v, Vec3s& push,
+                          const std::vector<char>* moved) {
   const int n = static_cast<int>(x.size());
   touched.resize(n, 0);
   StrainReport report;
@@ -63,8 +64,12 @@ StrainReport limit_strain(const model::ClothSystem& s, const Vec3s& x, double dt
   // (its own correction changes its ends). So after the first sweep only the edges at the few vertices still moving
   // are visited, with the same result as visiting all.
   const int colours = static_cast<int>(s.edge_colors.size());
+  // With `moved`, the first sweep works like the later ones: the flagged vertices count as changes made before it.
   std::vector<int> changed;      // vertices changed, turn after turn (a vertex may repeat)
   std::vector<size_t> turn_end;  // per turn (sweep x colours + colour), the end of its changes in `changed`
+  if (moved)
+    for (int i = 0; i < n; ++i)
+      if ((*moved)[i]) changed.push_back(i);
   std::vector<int> seen(s.edges.size(), -1), list;
   std::vector<char> fixed;
   for (; report.sweeps < max_sweeps; ++report.sweeps) {
@@ -72,10 +77,10 @@ StrainReport limit_strain(const model::ClothSystem& s, const Vec3s& x, double dt
     for (int c = 0; c < colours; ++c) {
       const int turn = report.sweeps * colours + c;
       const std::vector<int>* edges = &s.edge_colors[c];
-      if (report.sweeps > 0) {
+      if (report.sweeps > 0 || moved) {
         list.clear();
         // The changes since this colour's last turn, that one included.
-        const size_t from = turn - colours == 0 ? 0 : turn_end[turn - colours - 1];
+        const size_t from = turn - colours <= 0 ? 0 : turn_end[turn - colours - 1];
         for (size_t k = from; k < changed.size(); ++k) {
           const int vertex = changed[k];
           for (int i = s.edge_incidence.start[vertex]; i < s.edge_incidence.start[vertex + 1]; ++i) {
@@ -101,7 +106,10 @@ StrainReport limit_strain(const model::ClothSystem& s, const Vec3s& x, double dt
       turn_end.push_back(changed.size());
     }
     report.corrected_edges += corrected;
-    if (corrected == 0) break;
+    if (corrected == 0) {
+      report.is_within = true;
+      break;
+    }
   }
   return report;
 }

@@ -253,17 +253,22 @@ int World::respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict) {
   const int n = system_.vertex_count;
   contact_memory_.reset(n, obstacles_.size());
   std::vector<char> everyone, touched;  // after the first round only what strain limiting moved
+  is_strain_within_ = false;
   for (int round = 0; round < kRespondRounds; ++round) {
     respond(t1, dt, round == 0 ? everyone : touched, v);
     touched.assign(n, 0);
     const integrate::StrainReport strain =
         integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations,
                                 contact_memory_.normal, touched, v, contact_memory_.push);
-    if (strain.corrected_edges == 0) break;
+    if (strain.corrected_edges == 0) {
+      is_strain_within_ = true;
+      break;
+    }
     if (round + 1 == kRespondRounds) respond(t1, dt, touched, v);  // the last word is non-penetration
   }
   if (obstacles_.empty()) return 0;
   if (!is_strict) {
+    is_strain_within_ = false;
     // No dt resolved this step (a pinch): the strain limit gets the last word, unblocked by contact, so the cloth
     // cannot be stretched without bound between two moving parts; what is left inside is counted, and the next
     // steps push it out.
@@ -294,6 +299,10 @@ std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
     return false;
   };
   Vec3s later, limited;  // the velocities at a later round's start, and after its strain limiting
+  // Velocities at which every edge was within the strain limit, if known: strain limiting then needs to look only
+  // at the edges of vertices whose velocity changed since.
+  const Vec3s* within = is_strain_within_ ? &start : nullptr;
+  std::vector<char> moved;
   for (int round = 0; round < kSelfRounds; ++round) {
     if (round > 0) later = v;
     const Vec3s& before = round == 0 ? start : later;
@@ -301,9 +310,15 @@ std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
     if (v == before) return {};  // no cloth-cloth contact, or none that the last round made
     if (round + 1 == kSelfRounds) break;
     touched.assign(n, 0);
-    integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, pressed, touched, v,
-                            contact_memory_.push);
+    if (within) {
+      moved.assign(n, 0);
+      for (int i = 0; i < n; ++i) moved[i] = v[i] != (*within)[i];
+    }
+    const integrate::StrainReport strain =
+        integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, pressed,
+                                touched, v, contact_memory_.push, within ? &moved : nullptr);
     limited = v;
+    within = strain.is_within ? &limited : nullptr;
     dirty.assign(n, 0);
     for (int i = 0; i < n; ++i) dirty[i] = touched[i] || v[i] != before[i];
     respond(t1, dt, dirty, v);
@@ -319,7 +334,7 @@ std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
   // vertices they moved, then the cloth-cloth pairs of those it moved, which are now held (pushed out of the
   // obstacle only).
   if (obstacles_.empty()) return {};
-  std::vector<char> moved(n, 0);
+  moved.assign(n, 0);
   for (int i = 0; i < n; ++i) moved[i] = v[i] != start[i];
   const Vec3s before = v;
   respond(t1, dt, moved, v);

@@ -105,6 +105,7 @@ class World {
   std::vector<response::ContactSettings> contact_;
   std::vector<std::string> obstacle_pointers_;  ///< JSON pointers, for errors in prepare()
   response::ContactMemory contact_memory_;      // per step, kept to avoid reallocation
+  bool is_strain_within_ = false;               ///< respond_and_limit left every edge within the limit, this step
   std::vector<PinTrack> pins_;
   response::StickyZones sticky_;
   std::optional<SelfContact> self_contact_;  ///< only with solver.self_collision
