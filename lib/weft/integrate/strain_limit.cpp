@@ -94,9 +94,16 @@ StrainReport limit_strain(const model::ClothSystem& s, const Vec3s& x, double dt
         edges = &list;
       }
       fixed.assign(edges->size(), 0);
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, edges->size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+      const auto sweep = [&](const tbb::blocked_range<size_t>& r) {
         for (size_t k = r.begin(); k != r.end(); ++k) fixed[k] = correct((*edges)[k]);
-      });
+      };
+      // A later sweep's few edges: a parallel loop would cost more to start than they take.
+      constexpr size_t kGrain = 1024;
+      if (edges->size() <= kGrain) {
+        sweep(tbb::blocked_range<size_t>(0, edges->size()));
+      } else {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, edges->size(), kGrain), sweep);
+      }
       for (size_t k = 0; k < edges->size(); ++k)
         if (fixed[k]) {
           ++corrected;
