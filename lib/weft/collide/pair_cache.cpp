@@ -84,6 +84,7 @@ void PairCache::restore(const PairList& s) {
   found.edge_edge = s.edge_edge;
   add(found);
   seen_box_.clear();
+  is_seen_now_ = false;
   seen_.clear();
 }
 
@@ -95,7 +96,11 @@ void PairCache::begin_step(const Vec3s& x0, const Vec3s& x1) {
 void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
   const size_t n = x0.size();
   const bool is_new = room_.size() != n;
-  if (is_new) now_.assign(n, Box3());
+  if (is_seen_now_) {  // the last select's boxes are kept, and the buffer they replaced takes this cover's
+    seen_box_.swap(now_);
+    is_seen_now_ = false;
+  }
+  now_.resize(n);
   std::vector<char> left(n, 0);  // vertices whose box of this step left their room
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i < r.end(); ++i) {
@@ -266,20 +271,27 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
       out.edge_edge.insert(out.edge_edge.end(), f.edge_edge.begin(), f.edge_edge.end());
       out.vertex_face_candidates += f.vertex_face_candidates;
       out.edge_edge_candidates += f.edge_edge_candidates;
-      if (seen)
-        for (int k : part.overlapping) seen->push_back(list[k]);
     }
+    if (!seen) return;
+    // Thousands of entries at a whole select: copied in parallel, each chunk's into its place.
+    std::vector<size_t> at(parts.size() + 1, seen->size());
+    for (size_t c = 0; c < parts.size(); ++c) at[c + 1] = at[c] + parts[c].overlapping.size();
+    seen->resize(at.back());
+    tbb::parallel_for(size_t(0), parts.size(), [&](size_t c) {
+      for (size_t k = 0; k < parts[c].overlapping.size(); ++k) (*seen)[at[c] + k] = list[parts[c].overlapping[k]];
+    });
   };
   if (dirty) {
     scan(entries_, nullptr, [&](const Entry& e) { return e.is_alive && has_flagged(*dirty, e.quad); });
   } else {
     std::vector<char> grew(n, 1);
     size_t grew_count = n;
-    if (seen_box_.size() == n) {
+    const std::vector<Box3>& seen_box = is_seen_now_ ? now_ : seen_box_;
+    if (seen_box.size() == n) {
       std::atomic<size_t> grown{0};
       tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
         size_t count = 0;
-        for (size_t i = r.begin(); i < r.end(); ++i) count += grew[i] = !seen_box_[i].contains(now_[i]);
+        for (size_t i = r.begin(); i < r.end(); ++i) count += grew[i] = !seen_box[i].contains(now_[i]);
         grown += count;
       });
       grew_count = grown;
@@ -291,7 +303,7 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
       // The whole list, the pairs whose boxes overlapped remembered with the boxes for the step's later selects.
       seen_.clear();
       scan(entries_, &seen_, [](const Entry& e) { return e.is_alive; });
-      seen_box_ = now_;
+      is_seen_now_ = true;
     }
   }
   std::sort(out.vertex_face.begin(), out.vertex_face.end());

@@ -98,6 +98,7 @@ class PairCache {
   // The last select over the whole list: each vertex's box then, and the pairs whose boxes overlapped. A pair whose
   // boxes overlap now either has a vertex whose box is not inside its box then, or was one of those pairs.
   std::vector<Box3> seen_box_;
+  bool is_seen_now_ = false;  ///< they are now_'s, not seen_box_'s: no cover since (it swaps them in, for no copy)
   std::vector<Entry> seen_;
   long long searches_ = 0, searched_vertices_ = 0;
 };
