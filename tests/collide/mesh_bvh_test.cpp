@@ -158,6 +158,51 @@ TEST(PairCache, HoldsEveryPairEachStepNeedsAndSearchesSeldom) {
   EXPECT_GT(cache.searches(), 1);  // the crumpling does make it search again
 }
 
+// A vertex above a triangle, both still, then both moving toward each other along the diagonal of their boxes (so
+// no box grows) until the vertex passes through the triangle; `filler` adds a grid far away.
+struct DiagonalApproach {
+  Vec3s x0, x1;
+  Tris t;
+  explicit DiagonalApproach(bool filler, double pad) {
+    const Vec3 n = Vec3(1, 1, 1).normalized(), u = Vec3(1, -1, 0).normalized(), w = n.cross(u);
+    x0 = {-0.5 * u - 0.3 * w, 0.5 * u - 0.3 * w, 0.6 * w, 0.13 * n, 0.13 * n + Vec3(3, 0, 0), 0.13 * n + Vec3(3, 1, 0)};
+    t = {{0, 1, 2}, {3, 4, 5}};
+    if (filler) {
+      const Crumpled far(1, 0.0);
+      for (const Tri& f : far.t) t.push_back({f[0] + 6, f[1] + 6, f[2] + 6});
+      for (const Vec3& p : far.x) x0.push_back(p + Vec3(10, 10, 10));
+    }
+    x1 = x0;
+    const Vec3 along = 0.98 * pad * Vec3(1, 1, 1);  // inside the box of the wide pad, toward the other
+    for (int i : {0, 1, 2}) x1[i] += along;
+    x1[3] -= along;
+  }
+};
+
+TEST(PairCache, ALaterSelectOfTheStepHoldsThePairsOfVerticesSearchedAgain) {
+  // A select over the whole list at a wide pad, everything still; then a cover of the step's collision pass (pad 0)
+  // in which the vertex and the triangle move toward each other and meet. Each box stays inside its first one, yet
+  // the paths leave their rooms (balls): the cover searches their pairs again, and the select must hold the new
+  // pair, as the vertex passes through the triangle. Both with a partial search (a grid far away makes the four
+  // vertices few) and a whole one.
+  const double wide = 0.05;
+  for (bool filler : {true, false}) {
+    const DiagonalApproach scene(filler, wide);
+    ASSERT_TRUE(vertex_face_meets(scene.x0, scene.x1, 3, scene.t[0], 0.0));
+    PairCache cache(scene.t, scene.x0, 0.01);
+    cache.begin_step(scene.x0, scene.x0);
+    cache.cover(scene.x0, scene.x0, wide);
+    const FeaturePairs first = cache.select(nullptr, {}, kAll, kAll);
+    ASSERT_FALSE(std::count(first.vertex_face.begin(), first.vertex_face.end(), std::pair<int, int>(3, 0)));
+    const long long searched = cache.searched_vertices();
+    cache.cover(scene.x0, scene.x1, 0.0);
+    EXPECT_EQ(cache.searched_vertices() - searched, filler ? 4 : static_cast<long long>(scene.x0.size()));
+    const FeaturePairs later = cache.select(nullptr, {}, kAll, kAll);
+    EXPECT_TRUE(std::count(later.vertex_face.begin(), later.vertex_face.end(), std::pair<int, int>(3, 0)))
+        << (filler ? "after a partial search" : "after a whole search");
+  }
+}
+
 TEST(PairCache, ARestoredCacheSelectsAsTheOriginal) {
   // A cache carried through 20 steps of crumpling, and one restored from its state, select the same pairs in the
   // same order over the next 10 steps: the state holds all of the list's history that shows (a checkpoint keeps

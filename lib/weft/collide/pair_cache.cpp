@@ -83,9 +83,7 @@ void PairCache::restore(const PairList& s) {
   found.vertex_face = s.vertex_face;
   found.edge_edge = s.edge_edge;
   add(found);
-  seen_box_.clear();
-  is_seen_now_ = false;
-  seen_.clear();
+  forget_seen();
 }
 
 void PairCache::begin_step(const Vec3s& x0, const Vec3s& x1) {
@@ -122,8 +120,12 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
   // left are dropped and searched again, by one tree query per such vertex (MeshBvh::pairs with `dirty`).
   if (!is_new && left_count * kPartialSearchShare < n) {
     searched_vertices_ += static_cast<long long>(left_count);
+    renewed_.resize(n, 0);
     for (size_t v = 0; v < n; ++v)
-      if (left[v]) new_room(v);
+      if (left[v]) {
+        new_room(v);
+        renewed_[v] = 1;
+      }
     std::atomic<size_t> dropped{0};
     tbb::parallel_for(tbb::blocked_range<size_t>(0, entries_.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
       size_t count = 0;
@@ -144,7 +146,15 @@ void PairCache::cover(const Vec3s& x0, const Vec3s& x1, double pad) {
   for (size_t i = 0; i < n; ++i) new_room(i);
   entries_.clear();
   dead_ = 0;
+  forget_seen();  // every entry is new
   search(nullptr);
+}
+
+void PairCache::forget_seen() {
+  seen_box_.clear();
+  is_seen_now_ = false;
+  seen_.clear();
+  renewed_.clear();
 }
 
 Box3 PairCache::room_box(size_t i) const {
@@ -291,7 +301,7 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
       std::atomic<size_t> grown{0};
       tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
         size_t count = 0;
-        for (size_t i = r.begin(); i < r.end(); ++i) count += grew[i] = !seen_box[i].contains(now_[i]);
+        for (size_t i = r.begin(); i < r.end(); ++i) count += grew[i] = renewed_[i] || !seen_box[i].contains(now_[i]);
         grown += count;
       });
       grew_count = grown;
@@ -304,6 +314,7 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
       seen_.clear();
       scan(entries_, &seen_, [](const Entry& e) { return e.is_alive; });
       is_seen_now_ = true;
+      renewed_.assign(n, 0);
     }
   }
   std::sort(out.vertex_face.begin(), out.vertex_face.end());

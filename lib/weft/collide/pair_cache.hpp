@@ -12,7 +12,8 @@
 //
 // Within a step the list is narrowed once more: a select over every pair remembers those whose boxes overlapped,
 // and a later select of the step (smaller pads, a few velocities changed) looks only at those and at the pairs of
-// vertices whose box grew since. Results are sorted, so their order never depends on the list's history.
+// vertices whose box grew, or that were searched again, since. Results are sorted, so their order never depends on
+// the list's history.
 #include <functional>
 #include <vector>
 
@@ -86,6 +87,7 @@ class PairCache {
   void search(const std::vector<char>* left);
   void add(const FeaturePairs& found);
   void compact();
+  void forget_seen();  ///< the next select looks at the whole list
   bool overlaps(const Entry& e) const;
 
   MeshBvh bvh_;
@@ -95,11 +97,15 @@ class PairCache {
   size_t dead_ = 0;
   std::vector<Room> room_;  ///< per vertex, the ball its pairs were searched with
   std::vector<Box3> now_;   ///< per vertex, the box of the last cover()
-  // The last select over the whole list: each vertex's box then, and the pairs whose boxes overlapped. A pair whose
-  // boxes overlap now either has a vertex whose box is not inside its box then, or was one of those pairs.
+  // The last select over the whole list: each vertex's box then, and the pairs whose boxes overlapped. A pair of the
+  // list whose boxes overlap now has a vertex whose box is not inside its box then, or a vertex searched again since,
+  // or was one of those pairs.
   std::vector<Box3> seen_box_;
   bool is_seen_now_ = false;  ///< they are now_'s, not seen_box_'s: no cover since (it swaps them in, for no copy)
   std::vector<Entry> seen_;
+  // Vertices searched again since then. Their new pairs are not among those even when their boxes did not grow (a
+  // vertex can leave its room's ball while its box stays inside the old one), so a later select takes them as grown.
+  std::vector<char> renewed_;
   long long searches_ = 0, searched_vertices_ = 0;
 };
 
