@@ -307,7 +307,8 @@ FeaturePairs PairCache::select(const std::vector<char>* dirty, const SkipPair& s
       grew_count = grown;
     }
     if (grew_count * kPartialSelectShare < n) {
-      scan(entries_, nullptr, [&](const Entry& e) { return e.is_alive && has_flagged(grew, e.quad); });
+      if (grew_count > 0)
+        scan(entries_, nullptr, [&](const Entry& e) { return e.is_alive && has_flagged(grew, e.quad); });
       scan(seen_, nullptr, [&](const Entry& e) { return !has_flagged(grew, e.quad); });
     } else {
       // The whole list, the pairs whose boxes overlapped remembered with the boxes for the step's later selects.
