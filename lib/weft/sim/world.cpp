@@ -201,9 +201,10 @@ StepReport World::step(double t1, bool is_strict) {
   // Attach: sticky zones pull toward their targets, implicitly per point (response/sticky_zones.hpp).
   if (!sticky_.empty()) sticky_.pull(obstacles_, state_.x, t0, t1, v_half);
   // Respond: obstacle contact with interface forecasting, alternated with strain limiting (step 2).
-  const int unresolved = respond_and_limit(t1, dt, v_half, is_strict);
+  const Responded responded = respond_and_limit(t1, dt, v_half, is_strict);
   // Cloth-cloth contact last, as Bridson et al. 2002 order it: repulsions, then collisions until none is left.
-  const std::string self_contact_failure = self_contact_ ? respond_to_self(t1, dt, v_half) : std::string();
+  const std::string self_contact_failure =
+      self_contact_ ? respond_to_self(t1, dt, responded.is_strain_within, v_half) : std::string();
   // Advance positions; the contact's position correction is not kept as velocity (step 3).
   advance(t1, dt, v_half);
   // Correct: elastic forces at x_{n+1}, membrane damping implicit again (step 4); backward Euler keeps its
@@ -219,7 +220,7 @@ StepReport World::step(double t1, bool is_strict) {
     second = half_step(dt, v_half, pin_end, state_.v);
   }
 
-  StepReport report = judge(first, second, unresolved, is_strict, self_contact_failure);
+  StepReport report = judge(first, second, responded.unresolved, is_strict, self_contact_failure);
   if (!report.is_accepted) {
     state_ = start;
     warm_start_ = warm_start_at_start;
@@ -249,11 +250,11 @@ integrate::SolveReport World::half_step(double dt, const Vec3s& v_in, const Vec3
                                      solver_.cg_tolerance, solver_.cg_max_iterations, solve_work_, warm_start_, v_out);
 }
 
-int World::respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict) {
+World::Responded World::respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict) {
   const int n = system_.vertex_count;
   contact_memory_.reset(n, obstacles_.size());
   std::vector<char> everyone, touched;  // after the first round only what strain limiting moved
-  is_strain_within_ = false;
+  Responded out;
   for (int round = 0; round < kRespondRounds; ++round) {
     respond(t1, dt, round == 0 ? everyone : touched, v);
     touched.assign(n, 0);
@@ -261,14 +262,14 @@ int World::respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict) {
         integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations,
                                 contact_memory_.normal, touched, v, contact_memory_.push);
     if (strain.corrected_edges == 0) {
-      is_strain_within_ = true;
+      out.is_strain_within = true;
       break;
     }
     if (round + 1 == kRespondRounds) respond(t1, dt, touched, v);  // the last word is non-penetration
   }
-  if (obstacles_.empty()) return 0;
+  if (obstacles_.empty()) return out;
   if (!is_strict) {
-    is_strain_within_ = false;
+    out.is_strain_within = false;
     // No dt resolved this step (a pinch): the strain limit gets the last word, unblocked by contact, so the cloth
     // cannot be stretched without bound between two moving parts; what is left inside is counted, and the next
     // steps push it out.
@@ -277,10 +278,11 @@ int World::respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict) {
                             contact_memory_.push);
     response::mark_inside(system_, obstacles_, state_.x, t1, dt, v, contact_memory_);
   }
-  return response::unresolved_contacts(contact_memory_);
+  out.unresolved = response::unresolved_contacts(contact_memory_);
+  return out;
 }
 
-std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
+std::string World::respond_to_self(double t1, double dt, bool is_strain_within, Vec3s& v) {
   const int n = system_.vertex_count;
   const Vec3s start = v;
   self_contact_->repel(state_.x, dt, contact_memory_.normal, v);
@@ -301,7 +303,7 @@ std::string World::respond_to_self(double t1, double dt, Vec3s& v) {
   Vec3s later, limited;  // the velocities at a later round's start, and after its strain limiting
   // Velocities at which every edge was within the strain limit, if known: strain limiting then needs to look only
   // at the edges of vertices whose velocity changed since.
-  const Vec3s* within = is_strain_within_ ? &start : nullptr;
+  const Vec3s* within = is_strain_within ? &start : nullptr;
   std::vector<char> moved;
   for (int round = 0; round < kSelfRounds; ++round) {
     if (round > 0) later = v;

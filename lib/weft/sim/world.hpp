@@ -92,10 +92,17 @@ class World {
   // The stages of step(), in order.
   integrate::SolveReport half_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out);
   integrate::SolveReport implicit_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out);
-  int respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict);  // returns the vertices left inside
+  /// What obstacle contact and strain limiting left: the vertices still inside, and whether every edge ends within
+  /// the strain limit (known only when the last sweep corrected nothing).
+  struct Responded {
+    int unresolved = 0;
+    bool is_strain_within = false;
+  };
+  Responded respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict);
   void advance(double t1, double dt, Vec3s& v);
   /// Cloth-cloth contact on the mid-step velocities; the failure's reason, empty when resolved.
-  std::string respond_to_self(double t1, double dt, Vec3s& v);
+  /// `is_strain_within`: every edge was within the strain limit at v (Responded).
+  std::string respond_to_self(double t1, double dt, bool is_strain_within, Vec3s& v);
   StepReport judge(const integrate::SolveReport& first, const integrate::SolveReport& second, int unresolved,
                    bool is_strict, const std::string& self_contact_failure) const;
 
@@ -105,7 +112,6 @@ class World {
   std::vector<response::ContactSettings> contact_;
   std::vector<std::string> obstacle_pointers_;  ///< JSON pointers, for errors in prepare()
   response::ContactMemory contact_memory_;      // per step, kept to avoid reallocation
-  bool is_strain_within_ = false;               ///< respond_and_limit left every edge within the limit, this step
   std::vector<PinTrack> pins_;
   response::StickyZones sticky_;
   std::optional<SelfContact> self_contact_;  ///< only with solver.self_collision
