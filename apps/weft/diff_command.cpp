@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
+#include "incomplete_note.hpp"
 #include "parse_frame_range.hpp"
 #include "weft/cache/cache_diff.hpp"
 #include "weft/core/error.hpp"
@@ -51,6 +52,8 @@ int diff_command(const DiffArgs& args) {
     const cache::CacheDiff report = cache::diff_caches(args.a, args.b, options);
 
     std::printf("a: %s\nb: %s\n", report.path_a.c_str(), report.path_b.c_str());
+    note_incomplete(report.path_a, report.incomplete_rows_a);
+    note_incomplete(report.path_b, report.incomplete_rows_b);
     std::printf("cloths: %zu (%d vertices), frames: %zu; a frame is over tolerance when max > %g m + %g x diag\n",
                 report.cloths.size(), report.vertex_count, report.frames.size(), args.tol_abs, args.tol_rel);
     std::printf("%8s %10s %10s %10s %10s %10s %11s  %-7s %s\n", "frame", "max (m)", "rms (m)", "max/diag", "rms/diag",

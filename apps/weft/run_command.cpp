@@ -134,6 +134,11 @@ int run_command(const RunArgs& args) {
     }
     if (!args.is_quiet && result.resumed_from >= 0)
       std::printf("resumed after frame %d from %s/checkpoint.bin\n", result.resumed_from, options.output_dir.c_str());
+    if (result.is_cache_rebuilt)
+      std::fprintf(stderr,
+                   "weft: note: %s/cache.h5 was left open by a killed run; its frames up to %d were checked and "
+                   "copied to a new file, any later rows dropped\n",
+                   options.output_dir.c_str(), result.resumed_from);
     if (!args.is_quiet)
       std::printf("done: %d frames, %lld substeps, %.2f s, outputs in %s\n", result.frames_written, result.substeps,
                   result.wall_seconds, options.output_dir.c_str());

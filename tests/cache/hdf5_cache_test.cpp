@@ -94,7 +94,9 @@ TEST(Hdf5Cache, RoundTripsTwoClothsOverThreeFramesBitwise) {
     EXPECT_EQ(writer.frame_count(), 3);
   }
   const Hdf5Reader reader(path);
-  EXPECT_EQ(reader.format_version(), 1);
+  EXPECT_EQ(reader.format_version(), 2);
+  EXPECT_TRUE(reader.is_closed());
+  EXPECT_EQ(reader.incomplete_rows(), 0);
   EXPECT_EQ(bits(reader.fps()), bits(24.0));
   EXPECT_EQ(reader.cloth_names(), (std::vector<std::string>{"shirt", "cape"}));
   EXPECT_EQ(reader.cloth_index("cape"), 1);
@@ -340,9 +342,9 @@ TEST(Hdf5Reader, Hdf5FileOfAnotherFormatIsAnIoError) {
 
 TEST(Hdf5Reader, NewerFormatVersionIsAnIoError) {
   const std::string path = testing::fresh_temp_dir() + "/newer.h5";
-  write_foreign_hdf5(path, "weft-cache", 2);
+  write_foreign_hdf5(path, "weft-cache", 3);
   expect_open_error(path,
-                    "cannot open cache '" + path + "': format_version 2 is not supported (this weft reads 1 to 1)");
+                    "cannot open cache '" + path + "': format_version 3 is not supported (this weft reads 1 to 2)");
 }
 
 TEST(Hdf5Reader, WeftCacheMissingItsDatasetsIsDamaged) {

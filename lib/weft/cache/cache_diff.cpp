@@ -159,7 +159,10 @@ CacheDiff diff_caches(const Hdf5Reader& a, const Hdf5Reader& b, const DiffOption
 CacheDiff diff_caches(const std::string& path_a, const std::string& path_b, const DiffOptions& options) {
   const Hdf5Reader a(path_a);
   const Hdf5Reader b(path_b);
-  return diff_caches(a, b, options);
+  CacheDiff report = diff_caches(a, b, options);
+  report.incomplete_rows_a = a.incomplete_rows();
+  report.incomplete_rows_b = b.incomplete_rows();
+  return report;
 }
 
 }  // namespace weft::cache

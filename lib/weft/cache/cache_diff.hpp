@@ -42,6 +42,8 @@ struct CacheDiff {
   int first_over = -1;              ///< index into frames of the first frame over tolerance, -1 if none
   int worst = -1;                   ///< index into frames of the largest max_deviation (the first NaN), -1 if none
   int over_count = 0;               ///< frames over tolerance
+  int incomplete_rows_a = 0;        ///< rows of a killed run's unfinished frame in A, left out (Hdf5Reader)
+  int incomplete_rows_b = 0;        ///< the same in B
 
   /// whether every compared frame is within tolerance
   bool is_within() const { return over_count == 0; }

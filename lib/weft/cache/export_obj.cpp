@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "weft/cache/cache_copy.hpp"
 #include "weft/cache/ensure_directory.hpp"
 #include "weft/cache/obj_writer.hpp"
 
@@ -19,6 +20,8 @@ ObjExport export_obj(const Hdf5Reader& reader, const std::string& dir, const std
   const int cloth_count = static_cast<int>(reader.cloth_names().size());
   std::vector<Tris> triangles;
   for (int c = 0; c < cloth_count; ++c) triangles.push_back(reader.triangles(c));
+  // Every frame to export read once before the first file is written: a damaged cache writes nothing.
+  verify_frames(reader, indices);
   ensure_directory((std::filesystem::path(dir) / "obj").string());
 
   ObjExport result;

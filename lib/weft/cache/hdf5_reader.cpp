@@ -48,6 +48,7 @@ struct Hdf5Reader::Impl {
   std::vector<std::string> cloth_names;
   std::vector<Hid> stat_columns;
   std::vector<std::string> stat_names;
+  bool is_closed = false;
 
   [[noreturn]] void fail_open(const std::string& reason) const {
     throw IoError("cannot open cache '" + path + "': " + reason);
@@ -169,7 +170,13 @@ struct Hdf5Reader::Impl {
     return values;
   }
 
-  hsize_t frame_count() const { return extent(frames.get(), "/frames").at(0); }
+  // The complete frames: root attribute frame_count, read anew (format_version 1: the length of /frames).
+  hsize_t frame_count() const {
+    if (format_version < 2) return extent(frames.get(), "/frames").at(0);
+    const int count = read_scalar_attribute<int>(kFrameCountAttribute, H5T_NATIVE_INT);
+    if (count < 0) damaged(std::string("root attribute '") + kFrameCountAttribute + "' is " + std::to_string(count));
+    return static_cast<hsize_t>(count);
+  }
 
   // A per-frame dataset must hold at least the complete frames.
   void check_rows(hid_t dataset, const std::string& full_name) const {
@@ -210,8 +217,10 @@ Hdf5Reader::Hdf5Reader(const std::string& path) : impl_(std::make_unique<Impl>()
   }
   m.fps = m.read_scalar_attribute<double>("fps", H5T_NATIVE_DOUBLE);
 
+  if (m.format_version >= 2) m.is_closed = m.read_scalar_attribute<int>(kIsWritingAttribute, H5T_NATIVE_INT) == 0;
   m.frames = m.open_dataset(m.file.get(), "frames", "/frames");
   if (m.extent(m.frames.get(), "/frames").size() != 1) m.damaged("/frames is not one-dimensional");
+  m.check_rows(m.frames.get(), "/frames");
   m.times = m.open_dataset(m.file.get(), "times", "/times");
   m.check_rows(m.times.get(), "/times");
 
@@ -257,6 +266,17 @@ int Hdf5Reader::format_version() const { return impl_->format_version; }
 double Hdf5Reader::fps() const { return impl_->fps; }
 
 int Hdf5Reader::frame_count() const { return static_cast<int>(impl_->frame_count()); }
+
+bool Hdf5Reader::is_closed() const { return impl_->is_closed; }
+
+int Hdf5Reader::incomplete_rows() const {
+  const hsize_t f = impl_->frame_count();
+  hsize_t most = impl_->extent(impl_->frames.get(), "/frames").at(0);
+  most = std::max(most, impl_->extent(impl_->times.get(), "/times").at(0));
+  for (const Impl::Cloth& c : impl_->cloths) most = std::max(most, impl_->extent(c.positions.get(), c.name).at(0));
+  for (const Hid& column : impl_->stat_columns) most = std::max(most, impl_->extent(column.get(), "/stats").at(0));
+  return static_cast<int>(most - f);
+}
 
 std::vector<int> Hdf5Reader::frames() const {
   return impl_->read_rows<int>(impl_->frames.get(), impl_->frame_count(), H5T_NATIVE_INT, "/frames");

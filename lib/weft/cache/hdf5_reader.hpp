@@ -27,8 +27,12 @@ class Hdf5Reader {
   int format_version() const;
   /// root attribute `fps`, frames per second
   double fps() const;
-  /// number of complete frames: the length of /frames, read anew on each call
+  /// number of complete frames: root attribute frame_count (format 1: the length of /frames), read anew each call
   int frame_count() const;
+  /// rows past the complete frames that some dataset holds: 0, or 1 where a run was killed inside a frame's write
+  int incomplete_rows() const;
+  /// whether its writer closed the cache (format 2, is_writing = 0); false for a running or killed run's cache
+  bool is_closed() const;
   /// frame numbers of the complete frames
   std::vector<int> frames() const;
   /// simulated times of the complete frames, s

@@ -1,9 +1,13 @@
 #include "weft/cache/hdf5_writer.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <set>
 
+#include "weft/cache/cache_copy.hpp"
 #include "weft/cache/hdf5_reader.hpp"
 #include "weft/cache/hdf5_util.hpp"
 #include "weft/core/check.hpp"
@@ -61,7 +65,8 @@ struct Hdf5Writer::Impl {
   bool is_stats_staged = false;
   int frame_count = 0;
   std::function<void(int)> before_commit;
-  bool is_broken = false;  // an earlier write failed part-way: the datasets may disagree in length
+  bool is_broken = false;   // an earlier write failed part-way: the datasets may disagree in length
+  bool is_rebuilt = false;  // reopen copied the kept frames into a new file
 
   Hid file_access(const std::string& what) const {
     Hid fapl = checked(detail::property_list(H5P_FILE_ACCESS), what);
@@ -115,17 +120,16 @@ struct Hdf5Writer::Impl {
     write_strings(group.get(), "asset_hashes", meta.asset_hashes, false, what);
   }
 
-  // Opens the dataset `name` of `parent` for appending, cut back to `rows` rows along its first dimension.
-  Hid reopen_rows(hid_t parent, const std::string& name, hsize_t rows, const std::string& what) const {
-    Hid dataset = checked(Hid(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose), what);
-    const Hid space = checked(Hid(H5Dget_space(dataset.get()), H5Sclose), what);
+  // Cuts `dataset` back to `rows` rows along its first dimension, when it has more.
+  void cut_rows(hid_t dataset, hsize_t rows, const std::string& what) const {
+    const Hid space = checked(Hid(H5Dget_space(dataset), H5Sclose), what);
     const int rank = H5Sget_simple_extent_ndims(space.get());
     if (rank < 1 || rank > 3) fail(what);
     hsize_t dims[3];
     check(H5Sget_simple_extent_dims(space.get(), dims, nullptr), what);
+    if (dims[0] <= rows) return;
     dims[0] = rows;
-    check(H5Dset_extent(dataset.get(), dims), what);
-    return dataset;
+    check(H5Dset_extent(dataset, dims), what);
   }
 
   [[noreturn]] void fail(const std::string& what) const {
@@ -138,6 +142,24 @@ struct Hdf5Writer::Impl {
     if (!id.is_valid()) fail(what);
     return id;
   }
+
+  // Sets the int32 root attribute `name`, creating it when missing. Once it exists, a write changes one metadata
+  // entry (the root group's object header), so a flush that follows is one write call: all or nothing at a kill.
+  void set_root_int(const char* name, int value, const std::string& what) const {
+    const htri_t exists = H5Aexists(file.get(), name);
+    if (exists < 0) fail(what);
+    Hid attribute;
+    if (exists > 0) {
+      attribute = checked(Hid(H5Aopen(file.get(), name, H5P_DEFAULT), H5Aclose), what);
+    } else {
+      const Hid scalar = checked(Hid(H5Screate(H5S_SCALAR), H5Sclose), what);
+      attribute = checked(
+          Hid(H5Acreate2(file.get(), name, H5T_STD_I32LE, scalar.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose), what);
+    }
+    check(H5Awrite(attribute.get(), H5T_NATIVE_INT, &value), what);
+  }
+
+  void flush(const std::string& what) const { check(H5Fflush(file.get(), H5F_SCOPE_LOCAL), what); }
 
   void write_root_attributes(double fps) {
     const std::string what = "write the root attributes of";
@@ -220,10 +242,21 @@ struct Hdf5Writer::Impl {
     cloths.push_back(Cloth{topology.name, topology.vertex_count, std::move(positions)});
   }
 
-  // Writes `value` at row `row` of a one-dimensional dataset, growing it by one row.
+  // Grows `dataset` along its first dimension to hold row `row`; rows past it (left by a killed run) stay.
+  void hold_row(hid_t dataset, hsize_t row, const std::string& what) const {
+    const Hid space = checked(Hid(H5Dget_space(dataset), H5Sclose), what);
+    hsize_t dims[3];
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    if (rank < 1 || rank > 3) fail(what);
+    check(H5Sget_simple_extent_dims(space.get(), dims, nullptr), what);
+    if (dims[0] > row) return;
+    dims[0] = row + 1;
+    check(H5Dset_extent(dataset, dims), what);
+  }
+
+  // Writes `value` at row `row` of a one-dimensional dataset.
   void append_row(hid_t dataset, hsize_t row, hid_t memory_type, const void* value, const std::string& what) const {
-    const hsize_t new_dims[1] = {row + 1};
-    check(H5Dset_extent(dataset, new_dims), what);
+    hold_row(dataset, row, what);
     const Hid file_space = checked(Hid(H5Dget_space(dataset), H5Sclose), what);
     const hsize_t start[1] = {row};
     const hsize_t count[1] = {1};
@@ -234,8 +267,7 @@ struct Hdf5Writer::Impl {
 
   void append_positions(const Cloth& cloth, hsize_t row, const Vec3s& x, const std::string& what) const {
     const hsize_t v = static_cast<hsize_t>(cloth.vertex_count);
-    const hsize_t new_dims[3] = {row + 1, v, 3};
-    check(H5Dset_extent(cloth.positions.get(), new_dims), what);
+    hold_row(cloth.positions.get(), row, what);
     const Hid file_space = checked(Hid(H5Dget_space(cloth.positions.get()), H5Sclose), what);
     const hsize_t start[3] = {row, 0, 0};
     const hsize_t count[3] = {1, v, 3};
@@ -289,14 +321,17 @@ Hdf5Writer::Hdf5Writer(const std::string& path, const std::vector<ClothTopology>
   m.times = m.create_rows(m.file.get(), "times", H5T_IEEE_F64LE, what);
   const Hid cloths_group = m.create_ordered_group("cloths", what);
   for (const ClothTopology& c : cloths) m.add_cloth(cloths_group.get(), c);
+  m.set_root_int(kFrameCountAttribute, 0, what);
+  m.set_root_int(kIsWritingAttribute, 1, what);
   // A run killed before its first frame still leaves a valid cache, of zero frames.
-  m.check(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL), "flush");
+  m.flush("flush");
 }
 
 Hdf5Writer Hdf5Writer::reopen(const std::string& path, const std::vector<ClothTopology>& cloths, int keep_frames) {
-  std::vector<std::string> stat_names;
+  bool is_clean = false;
   {
-    // The reader checks the file is a readable weft cache; then it must be this run's.
+    // The reader checks the file is a readable weft cache; then it must be this run's, and every kept frame must
+    // read back (each chunk's Fletcher-32 checksum is checked on reading).
     const Hdf5Reader reader(path);
     if (reader.cloth_names().size() != cloths.size())
       throw InputError("cache '" + path + "' holds " + std::to_string(reader.cloth_names().size()) +
@@ -310,29 +345,41 @@ Hdf5Writer Hdf5Writer::reopen(const std::string& path, const std::vector<ClothTo
     if (reader.frame_count() < keep_frames)
       throw InputError("cache '" + path + "' holds " + std::to_string(reader.frame_count()) + " frames, " +
                        std::to_string(keep_frames) + " are needed to resume");
-    stat_names = reader.stat_names();
+    verify_frames(reader, first_indices(keep_frames));
+    // A writer that did not close (a killed run) may have left metadata of an uncommitted frame half on disk, which
+    // HDF5 could trip over when appending: such a cache is copied, its kept frames only, before going on.
+    is_clean = reader.is_closed();
+    if (!is_clean) copy_cache(reader, path + ".rebuild", cloths, keep_frames);
   }
+  if (!is_clean && std::rename((path + ".rebuild").c_str(), path.c_str()) != 0)
+    throw IoError("cannot rename '" + path + ".rebuild' to '" + path + "': " + std::strerror(errno));
+
   detail::silence_hdf5_errors();
   Hdf5Writer w;
   Impl& m = *w.impl_;
   m.path = path;
+  m.is_rebuilt = !is_clean;
   const std::string what = "reopen";
   const Hid fapl = m.file_access(what);
   m.file = m.checked(Hid(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose), what);
-  const hsize_t rows = static_cast<hsize_t>(keep_frames);
-  m.frames = m.reopen_rows(m.file.get(), "frames", rows, what);
-  m.times = m.reopen_rows(m.file.get(), "times", rows, what);
+  // Marked open first, then cut back: a kill in between leaves a cache the next resume copies.
+  m.set_root_int(kIsWritingAttribute, 1, what);
+  m.flush(what);
+  m.set_root_int(kFrameCountAttribute, keep_frames, what);
+  m.flush(what);
+  const auto open = [&](hid_t parent, const std::string& name) {
+    return m.checked(Hid(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose), what);
+  };
+  m.frames = open(m.file.get(), "frames");
+  m.times = open(m.file.get(), "times");
   for (const ClothTopology& c : cloths)
-    m.cloths.push_back(
-        {c.name, c.vertex_count, m.reopen_rows(m.file.get(), "cloths/" + c.name + "/positions", rows, what)});
-  if (!stat_names.empty()) {
+    m.cloths.push_back({c.name, c.vertex_count, open(m.file.get(), "cloths/" + c.name + "/positions")});
+  if (H5Lexists(m.file.get(), "stats", H5P_DEFAULT) > 0) {
     m.stats_group = m.checked(Hid(H5Gopen2(m.file.get(), "stats", H5P_DEFAULT), H5Gclose), what);
-    for (const std::string& name : stat_names)
-      m.stat_columns.push_back(m.reopen_rows(m.stats_group.get(), name, rows, what));
-    m.stat_names = stat_names;
+    m.stat_names = Hdf5Reader(path).stat_names();
+    for (const std::string& name : m.stat_names) m.stat_columns.push_back(open(m.stats_group.get(), name));
   }
   m.frame_count = keep_frames;
-  m.check(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL), "flush");
   return w;
 }
 
@@ -386,7 +433,6 @@ void Hdf5Writer::write_frame(int frame, double time, const std::vector<const Vec
     throw IoError("cannot " + what + " cache '" + m.path + "': an earlier write to it failed");
   }
 
-  // Everything else first, /frames last: its length is the readers' count of complete frames.
   m.is_broken = true;
   const hsize_t row = static_cast<hsize_t>(m.frame_count);
   for (std::size_t c = 0; c < m.cloths.size(); ++c) m.append_positions(m.cloths[c], row, *positions[c], what);
@@ -394,13 +440,14 @@ void Hdf5Writer::write_frame(int frame, double time, const std::vector<const Vec
     m.append_row(m.stat_columns[i].get(), row, H5T_NATIVE_DOUBLE, &m.staged_stats[i], what);
   }
   m.append_row(m.times.get(), row, H5T_NATIVE_DOUBLE, &time, what);
-  if (m.before_commit) {
-    m.check(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL), what);  // the frame's data on disk, uncommitted
-    m.before_commit(frame);
-  }
   const std::int32_t frame_value = frame;
   m.append_row(m.frames.get(), row, H5T_NATIVE_INT32, &frame_value, what);
-  m.check(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL), what);
+  // HDF5 writes a flush's metadata in an order of its own, so a kill inside it can leave some datasets a row
+  // longer than others; the frame only counts once the root attribute frame_count says so, written alone.
+  m.flush(what);
+  if (m.before_commit) m.before_commit(frame);
+  m.set_root_int(kFrameCountAttribute, m.frame_count + 1, what);
+  m.flush(what);
   m.is_broken = false;
   m.is_stats_staged = false;
   ++m.frame_count;
@@ -411,6 +458,19 @@ void Hdf5Writer::set_before_commit(std::function<void(int frame)> hook) { impl_-
 void Hdf5Writer::close() {
   if (!impl_ || !impl_->file.is_valid()) return;
   Impl& m = *impl_;
+  if (!m.is_broken) {
+    // Rows past frame_count (a killed run's) are cut, then the cache is marked closed: its next writer can append
+    // in place. After a failed write the mark stays, and a resume copies the complete frames instead.
+    const std::string what = "close";
+    const hsize_t rows = static_cast<hsize_t>(m.frame_count);
+    for (const Impl::Cloth& c : m.cloths) m.cut_rows(c.positions.get(), rows, what);
+    for (const Hid& column : m.stat_columns) m.cut_rows(column.get(), rows, what);
+    m.cut_rows(m.times.get(), rows, what);
+    m.cut_rows(m.frames.get(), rows, what);
+    m.flush(what);
+    m.set_root_int(kIsWritingAttribute, 0, what);
+    m.flush(what);
+  }
   bool is_ok = true;
   for (Impl::Cloth& c : m.cloths) is_ok = c.positions.close() && is_ok;
   for (Hid& column : m.stat_columns) is_ok = column.close() && is_ok;
@@ -424,5 +484,7 @@ void Hdf5Writer::close() {
 const std::string& Hdf5Writer::path() const { return impl_->path; }
 
 int Hdf5Writer::frame_count() const { return impl_->frame_count; }
+
+bool Hdf5Writer::is_rebuilt() const { return impl_->is_rebuilt; }
 
 }  // namespace weft::cache

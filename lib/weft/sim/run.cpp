@@ -90,6 +90,9 @@ class FrameWriter {
     if (hdf5_) hdf5_->close();
   }
 
+  /// whether the resumed cache had to be copied (a killed run left it open)
+  bool is_cache_rebuilt() const { return hdf5_ && hdf5_->is_rebuilt(); }
+
  private:
   const scene::Scene& scene_;
   std::string dir_;
@@ -164,6 +167,7 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
   FrameWriter writer(scene, world, dir, options.meta, keep, options.fault);
   cache::RunLog log = resumed ? cache::RunLog::resume(dir + "/run.json", from) : cache::RunLog(dir + "/run.json");
   result.last_complete_frame = resumed ? from : -1;
+  result.is_cache_rebuilt = writer.is_cache_rebuilt();
 
   auto finish = [&](ExitCode code) {
     result.wall_seconds = seconds_since(start);

@@ -36,6 +36,8 @@ struct RunResult {
   std::string quality_message;   ///< the first failing frame, when exit_code is kQualityCheckFailed
   int resumed_from = -1;         ///< the checkpoint's frame when the run resumed from one
   int last_complete_frame = -1;  ///< the last frame in the outputs (after an interruption: where to resume)
+  /// a resumed run found the cache left open by a killed run and copied its kept frames to a new file
+  bool is_cache_rebuilt = false;
 };
 
 /// Called after each written frame, for progress output.
