@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -150,6 +151,102 @@ TEST(RunLog, FailedRewriteKeepsThePreviousFile) {
     EXPECT_EQ(std::string(e.what()), "cannot write '" + path + ".tmp': Is a directory");
   }
   EXPECT_EQ(read_all(path), previous);
+}
+
+TEST(RunLog, RewritesRunJsonLogarithmicallyOftenAndAppendsEveryFrameAsALine) {
+  // A 20,000-frame shot rewrote all of run.json after every frame: O(frames) per frame. Now a line per frame, and
+  // run.json every frame up to 32, then each time the frames grew by a sixteenth: 32 + about log(2000 / 32) /
+  // log(17 / 16) = 100 rewrites for 2000 frames, never more than a sixteenth of the frames behind.
+  const std::string path = testing::fresh_temp_dir() + "/run.json";
+  RunLog log(path);
+  int rewrites = 0;
+  struct stat last {};
+  for (int f = 1; f <= 2000; ++f) {
+    log.add_frame(record(f, 0.5, 10, 0.002));
+    struct stat now {};
+    ASSERT_EQ(::stat(path.c_str(), &now), 0);
+    rewrites += f == 1 || now.st_ino != last.st_ino;  // each rewrite renames a new file over the old one
+    last = now;
+    if (f == 20 || f == 500 || f == 1999) {
+      const size_t written = nlohmann::json::parse(read_all(path))["frames"].size();
+      EXPECT_LE(written, size_t(f));
+      EXPECT_GE(written, size_t(f - f / 16 - 1)) << "frame " << f;
+    }
+  }
+  EXPECT_GE(rewrites, 90);
+  EXPECT_LE(rewrites, 110);
+  const std::string lines = read_all(frame_log_path(path));
+  EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 2000);
+  EXPECT_EQ(lines.substr(0, lines.find('\n')), frame_json(record(1, 0.5, 10, 0.002)).dump());
+  log.finish(RunTotals{1000.0, 20000, 0});
+  const nlohmann::json j = nlohmann::json::parse(read_all(path));
+  EXPECT_EQ(j["frames"].size(), 2000u);
+  EXPECT_EQ(j["totals"]["exit_code"].get<int>(), 0);
+}
+
+TEST(RunLog, AKilledRunsTornLastLineIsSkippedAndResumeRebuildsBothFiles) {
+  const std::string dir = testing::fresh_temp_dir(), path = dir + "/run.json";
+  EXPECT_EQ(frame_log_path(path), dir + "/run.frames.jsonl");
+  {
+    RunLog log(path);
+    for (int f = 1; f <= 5; ++f) {
+      FrameRecord r = record(f, 0.5, 10, f == 2 ? std::nan("") : 0.002);
+      r.extra["cg_iterations"] = 30 + f;
+      log.add_frame(r);
+    }
+  }  // killed: no finish
+  std::ofstream(frame_log_path(path), std::ios::app) << R"({"frame": 6, "time": 0.2, "wall_se)";
+  const std::vector<FrameRecord> frames = read_logged_frames(path);
+  ASSERT_EQ(frames.size(), 5u);
+  EXPECT_TRUE(std::isnan(frames[1].min_obstacle_distance));
+  EXPECT_EQ(frames[4].extra["cg_iterations"].get<int>(), 35);
+  EXPECT_EQ(frame_json(frames[4]).dump(), frame_json([] {
+                                            FrameRecord r = record(5, 0.5, 10, 0.002);
+                                            r.extra["cg_iterations"] = 35;
+                                            return r;
+                                          }())
+                                              .dump());
+
+  // Resumed after frame 3: both files hold frames 1-3, the torn line and frames 4-5 gone, and go on from there.
+  RunLog resumed = RunLog::resume(path, 3);
+  ASSERT_EQ(resumed.frames().size(), 3u);
+  EXPECT_EQ(nlohmann::json::parse(read_all(path))["frames"].size(), 3u);
+  resumed.add_frame(record(4, 0.25, 7, 0.002));
+  const std::vector<FrameRecord> after = read_logged_frames(path);
+  ASSERT_EQ(after.size(), 4u);
+  EXPECT_EQ(after[3].substeps, 7);
+  EXPECT_EQ(after[2].extra["cg_iterations"].get<int>(), 33);
+  resumed.finish(RunTotals{2.0, 37, 0});
+  const nlohmann::json j = nlohmann::json::parse(read_all(path));
+  EXPECT_EQ(j["frames"].size(), 4u);
+  EXPECT_EQ(j["totals"]["substeps"].get<int>(), 37);
+}
+
+TEST(RunLog, ADamagedLineIsAnErrorAndAFolderWithoutLinesIsReadFromRunJson) {
+  const std::string dir = testing::fresh_temp_dir(), path = dir + "/run.json";
+  {
+    RunLog log(path);
+    for (int f = 1; f <= 3; ++f) log.add_frame(record(f, 0.5, 10, 0.002));
+  }
+  std::string lines = read_all(frame_log_path(path));
+  lines[lines.find('\n') + 3] = '#';  // line 2, terminated: not a kill's torn line
+  std::ofstream(frame_log_path(path), std::ios::binary) << lines;
+  try {
+    read_logged_frames(path);
+    FAIL() << "expected IoError";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("run log '" + frame_log_path(path) + "' is damaged at line 2: ", 0), 0u)
+        << e.what();
+  }
+  // A folder of a weft before the lines file: run.json's frames.
+  fs::remove(frame_log_path(path));
+  EXPECT_EQ(read_logged_frames(path).size(), 3u);
+  RunLog resumed = RunLog::resume(path, 2);
+  EXPECT_EQ(read_logged_frames(path).size(), 2u);  // now from the rebuilt lines file
+  EXPECT_TRUE(fs::exists(frame_log_path(path)));
+  fs::remove(path);
+  fs::remove(frame_log_path(path));
+  EXPECT_THROW(RunLog::resume(path, 2), IoError);
 }
 
 }  // namespace

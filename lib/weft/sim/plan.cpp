@@ -74,6 +74,7 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
   if (scene.output.hdf5) p.outputs.push_back(dir + "/cache.h5");
   if (scene.output.obj) p.outputs.push_back(dir + "/obj/");
   p.outputs.push_back(dir + "/run.json");
+  p.outputs.push_back(dir + "/run.frames.jsonl");
   return p;
 }
 
