@@ -99,6 +99,7 @@ int run_command(const RunArgs& args) {
         if (at == point && f == frame) std::raise(SIGKILL);
       };
     }
+    options.notice = [](const std::string& message) { std::fprintf(stderr, "weft: %s\n", message.c_str()); };
     g_stop.store(false);
     options.stop = &g_stop;
     std::signal(SIGTERM, on_stop_signal);

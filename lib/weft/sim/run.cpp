@@ -12,8 +12,10 @@
 #include "weft/cache/hdf5_reader.hpp"
 #include "weft/cache/hdf5_writer.hpp"
 #include "weft/cache/obj_writer.hpp"
+#include "weft/cache/output_lock.hpp"
 #include "weft/sim/checkpoint_state.hpp"
 #include "weft/sim/frame_quality.hpp"
+#include "weft/sim/output_folder.hpp"
 #include "weft/sim/stepper.hpp"
 #include "weft/sim/world.hpp"
 
@@ -148,6 +150,9 @@ int cache_frames_up_to(const std::string& path, int frame) {
 RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const FrameObserver& on_frame) {
   const Clock::time_point start = Clock::now();
   RunResult result;
+  // Before any output is read or touched, and held until the run returns or throws.
+  const cache::OutputLock lock(options.output_dir);
+  if (options.notice && !lock.notice().empty()) options.notice(lock.notice());
   World world(scene);
   Stepper stepper(world);
   const std::string& dir = options.output_dir;
@@ -155,9 +160,15 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
   const std::optional<cache::Checkpoint> resumed = checkpoint_to_resume(options, checkpoint_path);
   int from = scene.frames.start;  // the state is at this frame's end
   if (resumed) {
+    check_outputs_end_at(scene, options, resumed->frame);
     restore_checkpoint(*resumed, world, stepper);
     from = resumed->frame;
     result.resumed_from = from;
+  } else {
+    std::vector<std::string> cloths;
+    for (const model::ClothRange& c : world.system().cloths) cloths.push_back(c.name);
+    const std::string removed = clear_earlier_outputs(scene, options, cloths);
+    if (options.notice && !removed.empty()) options.notice(removed);
   }
   const std::string cache_path = dir + "/" + cache::kCacheFileName;
   const int keep = resumed && scene.output.hdf5 ? cache_frames_up_to(cache_path, from) : -1;

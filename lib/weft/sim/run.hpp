@@ -16,7 +16,7 @@ struct RunOptions {
   int first_frame = 0;     ///< first frame written (>= scene start)
   int last_frame = 0;      ///< last frame simulated and written (<= scene end)
   /// Continue from the output folder's checkpoint (when there is one) instead of from frame `start`; the cache and
-  /// run.json keep their frames up to it. Without a checkpoint the run starts afresh.
+  /// run.json keep their frames up to it, and must end there. Without a checkpoint the run starts afresh.
   bool is_resume = false;
   int checkpoint_every = 1;                 ///< frames between checkpoints (0: none); the last frame always gets one
   const std::atomic<bool>* stop = nullptr;  ///< set (by a signal handler) to stop after the current step
@@ -26,6 +26,9 @@ struct RunOptions {
   /// not committed), "before-checkpoint" (frame committed, its checkpoint not yet written), "checkpoint-write"
   /// (the new checkpoint written to its temporary file, not yet renamed).
   std::function<void(const std::string& point, int frame)> fault;
+  /// Called with a line for the user about the output folder: a stale lock taken over, an earlier run's outputs
+  /// removed.
+  std::function<void(const std::string& message)> notice;
 };
 
 struct RunResult {
@@ -41,7 +44,9 @@ struct RunResult {
 /// Called after each written frame, for progress output.
 using FrameObserver = std::function<void(const cache::FrameRecord&)>;
 
-/// Runs the scene. Throws SimulationError (after recording exit code 1 in run.json), IoError, InputError.
+/// Runs the scene, holding the output folder's lock (cache/output_lock.hpp) throughout; a run that does not resume
+/// first removes an earlier run's outputs. Throws SimulationError (after recording exit code 1 in run.json), IoError,
+/// InputError.
 RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const FrameObserver& on_frame);
 
 }  // namespace weft::sim
