@@ -32,8 +32,11 @@ function(weft_test module)
   weft_discover_tests(test_${module})
 endfunction()
 
-# weft_discover_tests(TARGET): each GoogleTest of TARGET as a CTest case, with temporary files in build/test_tmp.
+# weft_discover_tests(TARGET [PROPERTIES K V ...]): each GoogleTest of TARGET as a CTest case, with temporary files in
+# build/test_tmp, and the given CTest properties (RESOURCE_LOCK, say) on each.
 function(weft_discover_tests target)
+  cmake_parse_arguments(ARG "" "" "PROPERTIES" ${ARGN})
   file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/test_tmp)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "TEST_TMPDIR=${PROJECT_BINARY_DIR}/test_tmp/")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "TEST_TMPDIR=${PROJECT_BINARY_DIR}/test_tmp/" ${ARG_PROPERTIES})
 endfunction()

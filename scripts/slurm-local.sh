@@ -2,12 +2,14 @@
 # A one-machine Slurm cluster for trying and testing the render farm (issue 8): its own munged, slurmctld and slurmd,
 # configured from a slurm.conf generated in a state folder, talking over loopback on ports of their own.
 # Nothing in /etc/slurm or /etc/munge is read or changed, and a system munged or slurm (if any) is left alone.
-# Usage: scripts/slurm-local.sh start|stop|status [STATE_DIR]      (default STATE_DIR: ${TMPDIR:-/tmp}/weft-slurm)
+# Usage: scripts/slurm-local.sh start|stop|status|logs [STATE_DIR] [LINES]  (default STATE_DIR: ${TMPDIR:-/tmp}/weft-slurm)
 #   start   generates munge.key and slurm.conf in STATE_DIR, starts the three daemons, waits until the node is idle,
 #           prints `export SLURM_CONF=...` and writes STATE_DIR/env.sh to source; exits 0 if already running
 #   stop    stops exactly the daemons that start started (by their pid files, checked against /proc), waits for
 #           them to exit; safe to run twice
 #   status  says whether the daemons run, and shows sinfo
+#   logs    prints the last LINES (default 100) lines of the daemons' logs and of jobcomp.log (what a failed test
+#           shows; they stay after stop, until the next start)
 # Environment: WEFT_SLURM_PORT first port tried (default 6917; controller and node take two free ports from it),
 #   WEFT_SLURM_MEM_MB memory the node offers to jobs (default: 3/4 of MemTotal), WEFT_SLURM_CPUS (default: nproc).
 # Needs root (the daemons run as root, SlurmUser=root) and Debian's slurmctld, slurmd, slurm-client and munge.
@@ -121,12 +123,13 @@ stop_all() {
   rm -f "$dir/env.sh" # it would point at a stopped cluster
 }
 
+# The last $1 (default 20) lines of each daemon's log and of the finished-jobs file, on stderr.
 log_tails() {
-  local f
-  for f in munged.log slurmctld.log slurmd.log; do
+  local f lines=${1:-20}
+  for f in munged.log slurmctld.log slurmd.log jobcomp.log; do
     [ -f "$dir/$f" ] || continue
-    echo "---- $dir/$f (last 20 lines)" >&2
-    tail -n 20 "$dir/$f" >&2
+    echo "---- $dir/$f (last $lines lines)" >&2
+    tail -n "$lines" "$dir/$f" >&2
   done
 }
 
@@ -192,7 +195,10 @@ KillWait=5
 InactiveLimit=0
 SlurmdTimeout=60
 SlurmctldTimeout=30
-MessageTimeout=10
+# A loaded machine (a build on every core, as in a test run) can take many seconds to fork a job step and answer
+# an RPC: with the defaults (10 s each) a batch launch timed out, and the job ended "launch failed requeued held".
+MessageTimeout=30
+BatchStartTimeout=120
 # Use the CPUs and memory below even where the hardware says otherwise (no drain for "low RealMemory").
 SlurmdParameters=config_overrides
 NodeName=$node NodeAddr=127.0.0.1 NodeHostname=$node CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
@@ -280,5 +286,6 @@ case "$cmd" in
   start) start ;;
   stop) [ -d "$dir" ] && stop_all; echo "slurm-local: stopped ($dir)" ;;
   status) status ;;
-  *) echo "usage: scripts/slurm-local.sh start|stop|status [STATE_DIR]" >&2; exit 2 ;;
+  logs) log_tails "${3:-100}" 2>&1 ;;
+  *) echo "usage: scripts/slurm-local.sh start|stop|status|logs [STATE_DIR] [LINES]" >&2; exit 2 ;;
 esac

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "cli_util.hpp"
+#include "slurm_util.hpp"
 
 namespace {
 
@@ -58,6 +59,8 @@ class SlurmFarm : public ::testing::Test {
     dir_ = weft::app::test::temp_dir();
   }
 
+  void TearDown() override { weft::app::test::print_cluster_logs_on_failure(state_); }
+
   static inline std::string state_;
   static inline bool is_started_ = false;
   fs::path dir_;
@@ -75,7 +78,7 @@ TEST_F(SlurmFarm, AWedgeArrayAndAChunkedShotFinishAndTheShotEqualsOneRun) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("--dependency=afterok:"), std::string::npos) << r.output;
   for (const fs::path& farm : {dir_ / "w", dir_ / "f"}) {
-    r = run_weft("farm wait " + farm.string() + " --timeout 120");
+    r = run_weft("farm wait " + farm.string() + " --timeout 600");
     EXPECT_EQ(r.exit_code, 0) << r.output << run_weft("farm status " + farm.string()).output;
     r = run_weft("farm status " + farm.string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -107,13 +110,13 @@ TEST_F(SlurmFarm, AScancelledTaskIsFailedAndResubmitCompletesIt) {
   const fs::path log = dir_ / "w" / "tasks" / "v1_end-400" / "log.txt";
   const auto t0 = std::chrono::steady_clock::now();
   while (read(log).find("frame=20 ") == std::string::npos) {
-    ASSERT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(60)) << "the task did not start running";
+    ASSERT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(300)) << "the task did not start running";
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   const auto jobs = nlohmann::json::parse(read(dir_ / "w" / "slurm.json"))["jobs"];
   r = run_shell("scancel " + jobs["v1_end-400"].get<std::string>());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = run_weft("farm wait " + (dir_ / "w").string() + " --timeout 60");
+  r = run_weft("farm wait " + (dir_ / "w").string() + " --timeout 300");
   EXPECT_EQ(r.exit_code, 1) << r.output;  // ended, one failed
   r = run_weft("farm status " + (dir_ / "w").string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
@@ -122,7 +125,7 @@ TEST_F(SlurmFarm, AScancelledTaskIsFailedAndResubmitCompletesIt) {
   r = run_weft("farm resubmit " + (dir_ / "w").string() + " --failed");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("--array=1 "), std::string::npos) << r.output;
-  r = run_weft("farm wait " + (dir_ / "w").string() + " --timeout 120");
+  r = run_weft("farm wait " + (dir_ / "w").string() + " --timeout 600");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   r = run_weft("farm status " + (dir_ / "w").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;

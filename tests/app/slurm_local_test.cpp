@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli_util.hpp"
+#include "slurm_util.hpp"
 
 namespace {
 
@@ -16,7 +17,8 @@ using weft::app::test::temp_dir;
 
 const std::string kScript = std::string(WEFT_SOURCE_DIR) + "/scripts/slurm-local.sh";
 
-// Every bash snippet below ends within its own bounded waits; this is the backstop.
+// Every bash snippet below ends within its own bounded waits; this is the backstop. The waits are long (minutes)
+// because a loaded 2-core machine can take many seconds to launch a job; they end as soon as the job does.
 weft::app::test::Result bash(const std::string& dir, const std::string& snippet) {
   const std::string env = "export SLURM_CONF='" + dir + "/slurm.conf' T='" + dir + "/jobs'; mkdir -p \"$T\"; ";
   const std::string quoted = [&] {
@@ -24,7 +26,7 @@ weft::app::test::Result bash(const std::string& dir, const std::string& snippet)
     for (char c : env + snippet) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return q;
   }();
-  return run_shell("timeout --kill-after=5 90 bash -euo pipefail -c '" + quoted + "'");
+  return run_shell("timeout --kill-after=5 600 bash -euo pipefail -c '" + quoted + "'");
 }
 
 // bash: waits (at most S seconds, 0.1 s steps) until `squeue -h -j ID` lists nothing, i.e. the job left the queue.
@@ -45,10 +47,13 @@ std::string leftovers(const std::string& dir) {
       .output;
 }
 
-// Stops the cluster however the test ends.
+// Stops the cluster however the test ends, after printing its logs when the test failed.
 struct StopAtEnd {
   std::string dir;
-  ~StopAtEnd() { run_shell(kScript + " stop " + dir); }
+  ~StopAtEnd() {
+    weft::app::test::print_cluster_logs_on_failure(dir);
+    run_shell(kScript + " stop " + dir);
+  }
 };
 
 TEST(SlurmLocal, ArrayCancelAndStop) {
@@ -63,17 +68,18 @@ TEST(SlurmLocal, ArrayCancelAndStop) {
   EXPECT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("already running"), std::string::npos) << again.output;
 
-  // Four 2 s tasks on 2 CPUs: two run at once, seen by squeue, and all four finish.
+  // Four 6 s tasks on 2 CPUs: two run at once, seen by squeue (6 s leaves a loaded machine's squeue time to see
+  // them), and all four finish.
   auto array = bash(dir, kWaitGone + R"sh(
     id=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --mem=100M --time=5 --partition=local \
-                --output="$T/a-%a.out" --wrap 'echo task $SLURM_ARRAY_TASK_ID; sleep 2')
+                --output="$T/a-%a.out" --wrap 'echo task $SLURM_ARRAY_TASK_ID; sleep 6')
     most=0
-    for ((i = 0; i < 300; i++)); do
+    for ((i = 0; i < 1800; i++)); do
       n=$(squeue -h -j "$id" -t RUNNING | wc -l); [ "$n" -le "$most" ] || most=$n
       [ -n "$(squeue -h -j "$id")" ] || break
       sleep 0.1
     done
-    wait_gone "$id" 5
+    wait_gone "$id" 120
     echo "most running at once: $most"
     cat "$T"/a-*.out
     squeue -h -j "$id" -t all -o '%i %T'
@@ -89,7 +95,7 @@ TEST(SlurmLocal, ArrayCancelAndStop) {
     f=$(sbatch --parsable --output=/dev/null --wrap 'exit 3')
     ok=$(sbatch --parsable --output=/dev/null --dependency=afterok:$f --kill-on-invalid-dep=yes --wrap true)
     any=$(sbatch --parsable --output="$T/any.out" --dependency=afterany:$f --wrap 'echo collected')
-    wait_gone "$f" 20; wait_gone "$ok" 20; wait_gone "$any" 20
+    wait_gone "$f" 180; wait_gone "$ok" 180; wait_gone "$any" 180
     scontrol show job "$f" | grep -o 'JobState=[A-Z]*\|ExitCode=[0-9:]*' | tr '\n' ' '; echo
     scontrol show job "$ok" | grep -o 'JobState=[A-Z]* Reason=[A-Za-z]*'
     cat "$T/any.out"
@@ -110,11 +116,11 @@ sleep 60 & wait $!
 EOF
     id=$(sbatch --parsable --array=0-1 --output=/dev/null --export=ALL,T="$T" "$T/task.sh")
     # RUNNING in squeue comes before the script runs (a cancel then ends the task with 0:0): wait for the script.
-    for ((i = 0; i < 200; i++)); do
+    for ((i = 0; i < 1800; i++)); do
       [ -e "$T/started-0" ] && [ -e "$T/started-1" ] && break; sleep 0.1
     done
     scancel "${id}_1"
-    wait_gone "${id}_1" 15
+    wait_gone "${id}_1" 120
     scontrol show job "${id}_1" | grep -o 'JobState=[A-Z]*\|ExitCode=[0-9:]*' | tr '\n' ' '; echo
     squeue -h -j "${id}_0" -o 'sibling %T'
     cat "$T/term-1"
