@@ -29,7 +29,7 @@ function(weft_test module)
   target_compile_definitions(test_${module} PRIVATE
     WEFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WEFT_BINARY="$<TARGET_FILE:weft>")
   add_dependencies(test_${module} weft)
-  weft_discover_tests(test_${module})
+  weft_discover_tests(test_${module} PROPERTIES LABELS module)
 endfunction()
 
 # weft_discover_tests(TARGET [PROPERTIES K V ...]): each GoogleTest of TARGET as a CTest case, with temporary files in

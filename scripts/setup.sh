@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libtbb-dev libcli11-dev nlohmann-json3-dev
           libhdf5-dev hdf5-tools libassimp-dev assimp-testmodels libopenvdb-dev libboost-iostreams-dev
-          libgtest-dev strace slurmctld slurmd slurm-client munge)
+          libgtest-dev clang-format strace slurmctld slurmd slurm-client munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -25,5 +25,4 @@ Mat32 membrane_forces(const TriangleRest& t, const Vec3& x0, const Vec3& x1, con
 void membrane_damping_forces(const TriangleRest& t, const Mat32& F, const Vec3& v0, const Vec3& v1, const Vec3& v2,
                              Vec3* f);
 
-
 }  // namespace weft::model
