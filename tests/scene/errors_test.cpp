@@ -52,7 +52,10 @@ TEST(SceneErrors, WrongTypeNamesExpectedAndFound) {
   "frames": {"end": "ten"},
   "cloths": []
 })";
-  EXPECT_EQ(input_error(text), "scenes/x.json:2:21: /frames/end: expected an integer > 1, got \"ten\"");
+  EXPECT_EQ(
+      input_error(text),
+      "scenes/x.json:2:21: /frames/end: expected an integer in [2, 1000001] (after start 1, at most 1000000 frames, "
+      "frame numbers within +-10000000), got \"ten\"");
 }
 
 TEST(SceneErrors, NegativeDensityIsOutOfRange) {

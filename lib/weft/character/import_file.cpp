@@ -18,6 +18,7 @@
 
 #include "weft/character/read_keys.hpp"
 #include "weft/core/error.hpp"
+#include "weft/core/input_file.hpp"
 
 namespace weft::character::detail {
 
@@ -29,8 +30,9 @@ constexpr double kDefaultTicksPerSecond = 25.0;
 std::string quoted(const aiString& s) { return "'" + std::string(s.C_Str()) + "'"; }
 
 void check_readable(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError("is a directory");
+  // stat() before open(): a FIFO would block open(), and a device has no end.
+  const std::string problem = input_file_problem(path, "animated mesh", kMaxAssetFileBytes);
+  if (!problem.empty()) throw IoError(problem);
   std::ifstream file(path, std::ios::binary);
   if (!file) throw IoError(std::strerror(errno));
 }

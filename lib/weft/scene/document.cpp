@@ -8,10 +8,29 @@ namespace weft::scene::detail {
 
 namespace {
 
+// `pointer` with every reference token over kMaxShownToken characters cut short: a 20 MiB key is not echoed.
+std::string shown_pointer(const std::string& pointer) {
+  constexpr std::size_t kMaxShownToken = 60;
+  std::string shown;
+  std::size_t begin = 0;
+  while (begin < pointer.size()) {
+    std::size_t end = pointer.find('/', begin + 1);
+    if (end == std::string::npos) end = pointer.size();
+    const std::size_t length = end - begin;  // with its '/'
+    if (length > kMaxShownToken + 1) {
+      shown += pointer.substr(begin, kMaxShownToken - 2) + "... (" + std::to_string(length - 1) + " characters)";
+    } else {
+      shown += pointer.substr(begin, length);
+    }
+    begin = end;
+  }
+  return shown;
+}
+
 std::string format_message(const std::string& path, TextLocation where, const std::string& pointer,
                            const std::string& message) {
   return path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) + ": " +
-         (pointer.empty() ? "" : pointer + ": ") + message;
+         (pointer.empty() ? "" : shown_pointer(pointer) + ": ") + message;
 }
 
 nlohmann::json parse_scene_text(const std::string& text, const std::string& path) {
@@ -79,6 +98,27 @@ std::string Document::message_at_value(const std::string& pointer, const std::st
 
 void Document::note_asset(const std::string& resolved) const {
   if (std::find(assets_.begin(), assets_.end(), resolved) == assets_.end()) assets_.push_back(resolved);
+}
+
+void Document::set_memory(const MemoryLimit& limit, bool self_collision) {
+  memory_limit_ = limit;
+  has_self_collision_ = self_collision;
+}
+
+void Document::charge_memory(const std::string& pointer, double bytes, const std::string& what) const {
+  memory_bytes_ += bytes;
+  if (memory_bytes_ > memory_limit_.bytes)
+    fail(pointer, memory_problem(memory_bytes_, what + ": about " + format_bytes(bytes)));
+}
+
+std::string Document::passing_memory_problem(double bytes, const std::string& what) const {
+  return memory_bytes_ + bytes > memory_limit_.bytes ? memory_problem(memory_bytes_ + bytes, what) : "";
+}
+
+std::string Document::memory_problem(double total, const std::string& what) const {
+  return "this scene needs about " + format_bytes(total) + " of memory (" + what + "), more than the " +
+         format_bytes(memory_limit_.bytes) + " of " + memory_limit_.source +
+         (memory_limit_.source == "WEFT_MAX_MEMORY" ? "" : " (WEFT_MAX_MEMORY sets another limit)");
 }
 
 std::string Document::message_at_key(const std::string& pointer, const std::string& message) const {

@@ -1,8 +1,10 @@
 #pragma once
 // A parsed scene text with its source map: the one place that formats "file:line:column: pointer: message".
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "weft/scene/memory_estimate.hpp"
 #include "weft/scene/source_map.hpp"
 
 namespace weft::scene::detail {
@@ -41,8 +43,23 @@ class Document {
   void note_asset(const std::string& resolved) const;
   const std::vector<std::string>& assets() const { return assets_; }
 
+  /// Sets the memory a run may take and whether the scene has self-collision (it costs memory per cloth element).
+  void set_memory(const MemoryLimit& limit, bool self_collision);
+  /// Whether the scene has self-collision, for estimates of what it will hold.
+  bool has_self_collision() const { return has_self_collision_; }
+  /// Adds `bytes` (what `what` will hold, e.g. "cloth 'shirt': 4096 vertices, 8000 triangles") to the run's estimate;
+  /// throws InputError at `pointer` when the total passes the limit. Called before the allocation it estimates.
+  void charge_memory(const std::string& pointer, double bytes, const std::string& what) const;
+  /// Why `bytes` held for a while (an import) on top of the estimate would pass the limit; empty if they fit.
+  std::string passing_memory_problem(double bytes, const std::string& what) const;
+
  private:
+  std::string memory_problem(double total, const std::string& what) const;
+
   mutable std::vector<std::string> assets_;
+  MemoryLimit memory_limit_{std::numeric_limits<double>::infinity(), "no limit"};
+  bool has_self_collision_ = false;
+  mutable double memory_bytes_ = kBaseRunBytes;
   std::string path_;
   std::string base_dir_;
   nlohmann::json root_;

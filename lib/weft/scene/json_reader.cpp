@@ -19,6 +19,11 @@ bool Range::contains(double x) const {
 
 std::string Range::describe(const std::string& noun) const {
   const std::string article = (noun.front() == 'i' ? "an " : "a ");
+  // Integer bounds as integers ("10000000", not "1e+07").
+  const auto format_number = [&noun](double x) {
+    const bool is_whole = noun == "integer" && std::abs(x) < 1e15 && std::floor(x) == x;
+    return is_whole ? std::to_string(static_cast<long long>(x)) : detail::format_number(x);
+  };
   const bool has_lo = std::isfinite(lo);
   const bool has_hi = std::isfinite(hi);
   if (has_lo && has_hi) {
@@ -134,6 +139,10 @@ std::optional<std::string> closest_match(const std::string& word, const std::vec
   std::optional<std::string> best;
   int best_distance = threshold + 1;
   for (const std::string& c : candidates) {
+    // The distance is at least the difference in length: skip what cannot be close without the O(n m) table (a
+    // 20 MiB key against short ones took 1.9 GB and 29 s).
+    const std::size_t longer = std::max(word.size(), c.size()), shorter = std::min(word.size(), c.size());
+    if (longer - shorter > static_cast<std::size_t>(threshold)) continue;
     const int d = edit_distance(word, c);
     if (d < best_distance) {
       best_distance = d;

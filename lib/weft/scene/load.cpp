@@ -1,6 +1,10 @@
 #include "weft/scene/load.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 
 #include "weft/core/error.hpp"
 #include "weft/scene/document.hpp"
@@ -24,12 +28,41 @@ constexpr int kFormatVersion = 1;
 
 Frames read_frames(ObjectReader& root) {
   ObjectReader r = root.object("frames", {"start", "end", "fps"});
+  const Document& doc = root.document();
   Frames frames;
-  frames.start = r.integer_or("start", 1);
-  frames.end = r.integer("end", Range::greater(frames.start));
-  frames.fps = r.number_or("fps", 24.0, Range::greater(0.0));
+  frames.start = r.integer_or("start", 1, Range::closed(-kMaxFrameNumber, kMaxFrameNumber - 1));
+  // After start, at most kMaxFrameCount frames, and within the frame numbers: no frame arithmetic overflows.
+  const int last = static_cast<int>(std::min<long long>(kMaxFrameNumber, 0LL + frames.start + kMaxFrameCount));
+  const nlohmann::json& end = r.require("end");
+  const Range allowed = Range::closed(frames.start + 1, last);
+  // An integer of any size converts to a double that is exact wherever the range can hold it.
+  if (!end.is_number_integer() || !allowed.contains(end.get<double>())) {
+    doc.fail_expected(r.pointer_of("end"), end,
+                      allowed.describe("integer") + " (after start " + std::to_string(frames.start) + ", at most " +
+                          std::to_string(kMaxFrameCount) + " frames, frame numbers within +-" +
+                          std::to_string(kMaxFrameNumber) + ")");
+  }
+  frames.end = end.get<int>();
+  frames.fps = r.number_or("fps", 24.0, Range::closed(kMinFps, kMaxFps));
   r.finish();
   return frames;
+}
+
+// The fewest substeps a frame takes is its length over dt_max; a scene needing more than kMaxSubstepsPerFrame would
+// hold a farm slot for days, so it is refused at the key that made it so.
+void check_substeps(ObjectReader& root, const Frames& frames, const Solver& solver) {
+  const double substeps = 1.0 / frames.fps / solver.dt_max;
+  if (substeps <= kMaxSubstepsPerFrame) return;
+  const Document& doc = root.document();
+  const nlohmann::json* solver_value = root.find("solver");
+  const bool has_dt_max = solver_value != nullptr && solver_value->contains("dt_max");
+  const std::string pointer = has_dt_max ? root.pointer_of("solver") + "/dt_max" : root.pointer_of("frames") + "/fps";
+  std::ostringstream m;
+  m.precision(3);
+  m << "a frame of " << 1.0 / frames.fps << " s at solver.dt_max " << solver.dt_max << " s takes at least "
+    << std::ceil(substeps) << " substeps; at most " << std::fixed << std::setprecision(0) << kMaxSubstepsPerFrame
+    << " per frame are allowed (raise fps or dt_max)";
+  doc.fail(pointer, m.str());
 }
 
 Solver read_solver(ObjectReader& root) {
@@ -124,7 +157,7 @@ Scene load_scene(const std::string& path) {
 }
 
 Scene load_scene_text(const std::string& text, const std::string& path, const std::string& base_dir) {
-  const Document doc(text, path, base_dir);
+  Document doc(text, path, base_dir);
   ObjectReader root(doc, doc.root(), "",
                     {"version", "frames", "gravity", "solver", "cloths", "obstacles", "sticky_zones", "output"});
   Scene scene;
@@ -138,6 +171,9 @@ Scene load_scene_text(const std::string& text, const std::string& path, const st
   scene.frames = read_frames(root);
   scene.gravity = root.vec3_or("gravity", scene.gravity);
   scene.solver = read_solver(root);
+  check_substeps(root, scene.frames, scene.solver);
+  // Meshes are estimated as they are read, each before it is allocated.
+  doc.set_memory(memory_limit(), scene.solver.self_collision);
   scene.cloths = read_cloths(root);
   scene.obstacles = read_obstacles(root, scene.frames, scene.warnings);
   for (Cloth& cloth : scene.cloths)

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "weft/core/error.hpp"
+#include "weft/core/input_file.hpp"
 
 namespace weft::scene {
 
@@ -31,8 +32,9 @@ std::string format_position(const Vec3& p) {
 }
 
 void check_readable(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError("is a directory");
+  // stat() before open(): a FIFO would block open(), and a device has no end.
+  const std::string problem = input_file_problem(path, "mesh", kMaxAssetFileBytes);
+  if (!problem.empty()) throw IoError(problem);
   std::ifstream file(path, std::ios::binary);
   if (!file) throw IoError(std::strerror(errno));
 }

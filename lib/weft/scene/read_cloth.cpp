@@ -7,6 +7,7 @@
 #include "weft/core/error.hpp"
 #include "weft/scene/grid.hpp"
 #include "weft/scene/json_reader.hpp"
+#include "weft/scene/memory_estimate.hpp"
 #include "weft/scene/mesh_import.hpp"
 #include "weft/scene/presets.hpp"
 #include "weft/scene/read_mesh_file.hpp"
@@ -17,6 +18,13 @@
 namespace weft::scene::detail {
 
 namespace {
+
+// Adds the cloth's memory to the run's estimate, refused at `pointer` over the limit.
+void charge_cloth(const Document& doc, const std::string& pointer, long long vertices, long long triangles) {
+  doc.charge_memory(pointer, cloth_memory_bytes(double(vertices), double(triangles), doc.has_self_collision()),
+                    "this cloth, " + std::to_string(vertices) + " vertices and " + std::to_string(triangles) +
+                        " triangles" + (doc.has_self_collision() ? " with self-collision" : ""));
+}
 
 TriangleMesh read_grid(ObjectReader& mesh, std::string& source) {
   const Document& doc = mesh.document();
@@ -33,6 +41,7 @@ TriangleMesh read_grid(ObjectReader& mesh, std::string& source) {
                                                 std::to_string(n[1]) + " = " + std::to_string(count));
   }
   source = "grid " + std::to_string(n[0]) + "x" + std::to_string(n[1]);
+  charge_cloth(doc, grid.pointer_of("resolution"), count, 2LL * (n[0] - 1) * (n[1] - 1));
   return make_grid(size[0], size[1], n[0], n[1]);
 }
 
@@ -112,8 +121,14 @@ Cloth read_cloth(const Document& doc, const nlohmann::json& value, const std::st
   cloth.name = read_name(r);
 
   ObjectReader mesh = r.object("mesh", {"grid", "file"});
-  TriangleMesh local = mesh.exactly_one_of({"grid", "file"}) == "grid" ? read_grid(mesh, cloth.source)
-                                                                       : read_mesh_file(mesh, cloth.source);
+  TriangleMesh local;
+  if (mesh.exactly_one_of({"grid", "file"}) == "grid") {
+    local = read_grid(mesh, cloth.source);
+  } else {
+    local = read_mesh_file(mesh, cloth.source);
+    charge_cloth(doc, mesh.pointer_of("file"), static_cast<long long>(local.positions.size()),
+                 static_cast<long long>(local.triangles.size()));
+  }
   mesh.finish();
 
   const Placement placement = read_transform(doc, r.find("transform"), r.pointer_of("transform"));

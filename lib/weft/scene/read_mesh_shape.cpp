@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "weft/core/error.hpp"
+#include "weft/scene/memory_estimate.hpp"
 #include "weft/scene/mesh_import.hpp"
 #include "weft/scene/mesh_topology.hpp"
 #include "weft/scene/read_mesh_file.hpp"
@@ -54,6 +55,13 @@ void read_sequence(ObjectReader& mesh, const Frames& frames, Shape& shape) {
                                 [](const std::string& path) { return import_mesh(path); });
     if (f == frames.start) {
       shape.triangles = m.triangles;
+      // Every frame's positions are kept: refuse before reading the rest when they would not fit.
+      const double count = double(frames.end) - frames.start + 1.0;
+      const double bytes = 24.0 * double(m.positions.size()) * count;
+      const std::string problem = doc.passing_memory_problem(
+          bytes, "this sequence, " + std::to_string(static_cast<long long>(count)) + " files of " +
+                     std::to_string(m.positions.size()) + " vertices: about " + format_bytes(bytes));
+      if (!problem.empty()) doc.fail(pointer, problem);
     } else if (m.triangles != shape.triangles || m.positions.size() != shape.sequence.front().size()) {
       doc.fail(pointer, "frame " + std::to_string(f) + ": mesh '" + file + "' has " +
                             std::to_string(m.positions.size()) + " vertices and " + std::to_string(m.triangles.size()) +

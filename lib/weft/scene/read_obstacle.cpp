@@ -1,6 +1,9 @@
 #include "weft/scene/read_obstacle.hpp"
 
+#include <sstream>
+
 #include "weft/scene/json_reader.hpp"
+#include "weft/scene/memory_estimate.hpp"
 #include "weft/scene/read_mesh_shape.hpp"
 #include "weft/scene/read_name.hpp"
 #include "weft/scene/read_placement.hpp"
@@ -39,6 +42,25 @@ Shape read_shape(ObjectReader& obstacle, const Frames& frames, std::vector<std::
   return shape;
 }
 
+// Adds a mesh obstacle's memory to the run's estimate; over the limit, names the voxel size when the field is most
+// of it and the scene set it, else the file or pattern.
+void charge_mesh(const Document& doc, const std::string& mesh_pointer, const Shape& shape) {
+  const double voxels = mesh_sdf_voxels(shape);
+  const double bytes = mesh_obstacle_memory_bytes(shape);
+  const bool is_field = shape.voxel_size > 0.0 && kBytesPerSdfVoxel * voxels > 0.5 * bytes;
+  const std::string pointer = mesh_pointer + (is_field                 ? "/sdf/voxel_size"
+                                              : shape.sequence.empty() ? "/file"
+                                                                       : "/pattern");
+  std::ostringstream voxel_count;
+  voxel_count.precision(3);
+  voxel_count << voxels;
+  doc.charge_memory(pointer, bytes,
+                    "this obstacle, " + std::to_string(shape.vertices.size()) + " vertices, " +
+                        std::to_string(shape.triangles.size()) + " triangles" +
+                        (shape.sequence.empty() ? "" : ", " + std::to_string(shape.sequence.size()) + " frames") +
+                        " and a distance field of about " + voxel_count.str() + " voxels");
+}
+
 }  // namespace
 
 Obstacle read_obstacle(const Document& doc, const nlohmann::json& value, const std::string& pointer,
@@ -58,6 +80,7 @@ Obstacle read_obstacle(const Document& doc, const nlohmann::json& value, const s
   for (Vec3& v : obstacle.shape.vertices) v *= placement.scale;
   for (Vec3s& frame : obstacle.shape.sequence)
     for (Vec3& v : frame) v *= placement.scale;
+  if (obstacle.shape.kind == Shape::Kind::kMesh) charge_mesh(doc, r.pointer_of("shape") + "/mesh", obstacle.shape);
   if (const nlohmann::json* motion = r.find("motion")) {
     obstacle.motion = read_motion(doc, *motion, r.pointer_of("motion"));
   }

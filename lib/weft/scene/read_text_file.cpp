@@ -2,17 +2,17 @@
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "weft/core/error.hpp"
+#include "weft/core/input_file.hpp"
 
 namespace weft::scene {
 
-std::string read_text_file(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": cannot read " + what + ": is a directory");
+std::string read_text_file(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
+  // stat() first: open() of a FIFO blocks until a writer comes, and /dev/zero never ends.
+  check_input_file(path, what, max_bytes);
   std::ifstream file(path, std::ios::binary);
   if (!file) throw IoError(path + ": cannot read " + what + ": " + std::strerror(errno));
   std::ostringstream text;

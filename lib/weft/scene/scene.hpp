@@ -13,6 +13,17 @@
 
 namespace weft::scene {
 
+/// Frame numbers lie in [-kMaxFrameNumber, kMaxFrameNumber]: film frames stay far below, and every sum or
+/// difference of two frame numbers, plus one, still fits an int.
+inline constexpr int kMaxFrameNumber = 10'000'000;
+/// Most frames after `start` in a scene: about 11.6 hours at 24 fps; bounds every per-frame list and loop.
+inline constexpr int kMaxFrameCount = 1'000'000;
+/// fps lies in [kMinFps, kMaxFps]: a frame lasts from 10 us (100 default dt_min) to 1000 s.
+inline constexpr double kMinFps = 1e-3;
+inline constexpr double kMaxFps = 1e5;
+/// Most substeps a frame may need at the largest step the solver takes; more would hold a farm slot for ever.
+inline constexpr double kMaxSubstepsPerFrame = 1e6;
+
 /// Frame range: frame f is at time (f - start) / fps seconds; frame `start` is the initial state.
 struct Frames {
   int start = 1;

@@ -1,0 +1,58 @@
+#include "weft/core/input_file.hpp"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "weft/core/error.hpp"
+
+namespace weft {
+
+namespace {
+
+// What a file that is not a regular one is, in words.
+const char* kind_of(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+}  // namespace
+
+std::string input_file_problem(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::strerror(errno);
+  // A directory keeps its old wording ("is a directory"); the rest say that only files are read.
+  if (S_ISDIR(st.st_mode)) return "is a directory";
+  if (!S_ISREG(st.st_mode)) return std::string("is ") + kind_of(st.st_mode) + "; only regular files are read";
+  const auto size = static_cast<std::uintmax_t>(st.st_size);
+  if (size > max_bytes) {
+    return "it has " + describe_bytes(static_cast<double>(size)) + ", more than the " +
+           describe_bytes(static_cast<double>(max_bytes)) + " weft reads for a " + what;
+  }
+  return "";
+}
+
+void check_input_file(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
+  const std::string problem = input_file_problem(path, what, max_bytes);
+  if (!problem.empty()) throw IoError(path + ": cannot read " + what + ": " + problem);
+}
+
+std::string describe_bytes(double bytes) {
+  static const char* const kUnits[] = {"KiB", "MiB", "GiB", "TiB", "PiB"};
+  if (bytes < 1024.0) return std::to_string(static_cast<long long>(bytes)) + " bytes";
+  int unit = -1;
+  while (bytes >= 1024.0 && unit + 1 < 5) {
+    bytes /= 1024.0;
+    ++unit;
+  }
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.3g %s", bytes, kUnits[unit]);
+  return buffer;
+}
+
+}  // namespace weft
