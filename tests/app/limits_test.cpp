@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <array>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_util.hpp"
 
@@ -151,6 +154,50 @@ TEST(Limits, AHugeUnknownKeyIsRefusedQuicklyAndNotEchoed) {
   EXPECT_TRUE(contains(r, "s.json:1:24: /" + std::string(57, 'k') + "... (20971520 characters): unknown key"))
       << r.output.substr(0, 2000);
   EXPECT_LT(r.output.size(), 1000u);
+}
+
+TEST(Limits, ObjOutputKeepsTheInputFilesVertexOrder) {
+  const fs::path dir = temp_dir();
+  // Faces that use the vertices last to first: assimp alone numbered them 3, 2, 0, 1.
+  write(dir / "sheet.obj", "v 0 0 0\nv 0.5 0 0\nv 0.5 0 0.5\nv 0 0 0.5\nf 4 3 1\nf 3 2 1\n");
+  const fs::path scene = write(dir / "s.json", R"({"frames": {"end": 2}, "output": {"obj": true},
+  "cloths": [{"name": "sheet", "mesh": {"file": "sheet.obj"}, "material": {"preset": "cotton"}}]})");
+  const Result r = run_weft_within(kTimeLimit, "run " + scene.string() + " -o " + (dir / "out").string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Frame 1 is the initial state: the input's positions, in the input's order.
+  std::istringstream obj(weft::app::test::read(dir / "out" / "obj" / "sheet.0001.obj"));
+  std::vector<std::array<double, 3>> v;
+  std::string line;
+  while (std::getline(obj, line)) {
+    std::istringstream words(line);
+    std::string tag;
+    std::array<double, 3> x{};
+    if (words >> tag && tag == "v" && words >> x[0] >> x[1] >> x[2]) v.push_back(x);
+  }
+  const std::vector<std::array<double, 3>> expected{{0, 0, 0}, {0.5, 0, 0}, {0.5, 0, 0.5}, {0, 0, 0.5}};
+  EXPECT_EQ(v, expected);
+}
+
+TEST(Limits, ALongClothNameIsRefusedBeforeAnyOutput) {
+  // Before: accepted, then the first OBJ write failed (exit 3) with the cache and run.json already begun.
+  const fs::path dir = temp_dir();
+  const fs::path scene = write(dir / "s.json", R"({"frames": {"end": 2}, "output": {"obj": true},
+  "cloths": [{"name": ")" + std::string(300, 'n') + R"(", "mesh": {"grid": {"size": [1, 1], "resolution": [4, 4]}},
+              "material": {"preset": "cotton"}}]})");
+  const Result r = run_weft_within(kTimeLimit, "run " + scene.string() + " -o " + (dir / "out").string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r, "s.json:2:23: /cloths/0/name: expected a name of at most 240 characters")) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Limits, AHugeSizeIsALocatedRangeError) {
+  const fs::path dir = temp_dir();
+  const fs::path scene =
+      write(dir / "s.json", scene_text(R"({"end": 3})", R"({"grid": {"size": [1e308, 1e308], "resolution": [4, 4]}})"));
+  const Result r = run_weft_within(kTimeLimit, "check " + scene.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r, "s.json:1:79: /cloths/0/mesh/grid/size: expected a cloth within 1e+06 m of the origin"))
+      << r.output;
 }
 
 }  // namespace

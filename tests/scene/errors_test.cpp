@@ -405,14 +405,14 @@ TEST(SceneErrors, MissingMeshFileIsAnIoErrorNamingBothPaths) {
 
 TEST(SceneErrors, DegenerateMeshTriangleIsAnInputErrorNamingFileAndTriangle) {
   const std::string dir = test::fresh_temp_dir();
-  // Triangle 1 repeats a position under a different index: after welding it uses vertex 0 twice.
+  // Triangle 1 repeats a position under a different index: after welding it uses vertex 0 twice (file numbering).
   test::write_file(dir + "/bad.obj", "v 0 0 0\nv 1 0 0\nv 0 0 1\nv 0 0 0\nf 1 3 2\nf 4 1 3\n");
   const std::string text = R"({
   "frames": {"end": 10},
   "cloths": [{"name": "c", "mesh": {"file": "bad.obj"}, "material": {"preset": "cotton"}}]
 })";
   EXPECT_EQ(input_error(text, dir),
-            "scenes/x.json:3:45: /cloths/0/mesh/file: mesh 'bad.obj': triangle 1 (vertices 0, 0, 1) is degenerate: "
+            "scenes/x.json:3:45: /cloths/0/mesh/file: mesh 'bad.obj': triangle 1 (vertices 0, 0, 2) is degenerate: "
             "it repeats a vertex");
 }
 

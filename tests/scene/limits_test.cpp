@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "test_util.hpp"
 #include "weft/core/error.hpp"
@@ -214,6 +215,48 @@ TEST(SceneLimits, AHugeUnknownKeyIsNeitherComparedInFullNorEchoed) {
   EXPECT_EQ(message, "scenes/x.json:1:24: /" + std::string(57, 'x') +
                          "... (1048576 characters): unknown key; expected one of 'version', 'frames', 'gravity', "
                          "'solver', 'cloths', 'obstacles', 'sticky_zones' or 'output'");
+}
+
+TEST(SceneLimits, APinOnVertexZeroPinsTheObjFilesFirstVertex) {
+  const std::string dir = test::fresh_temp_dir();
+  // The faces use the file's last vertex first: assimp alone numbered (0, 0, 1) as vertex 0.
+  test::write_file(dir + "/sheet.obj", "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nf 4 3 1\nf 3 2 1\n");
+  const std::string text = R"({"frames": {"end": 3}, "cloths": [{"name": "c", "mesh": {"file": "sheet.obj"},
+    "material": {"preset": "cotton"}, "pins": [{"vertices": [0]}]}]})";
+  const Scene scene = load_scene_text(text, kPath, dir);
+  const Cloth& cloth = scene.cloths[0];
+  ASSERT_EQ(cloth.pins[0].vertices, std::vector<int>{0});
+  EXPECT_EQ(cloth.positions[0], Vec3(0, 0, 0));
+  EXPECT_EQ(cloth.positions[3], Vec3(0, 0, 1));
+}
+
+TEST(SceneLimits, ANameTooLongForAFileNameIsRefusedAtLoad) {
+  const std::string text =
+      R"({"frames": {"end": 3}, "cloths": [{"name": ")" + std::string(241, 'n') +
+      R"(", "mesh": {"grid": {"size": [1, 1], "resolution": [4, 4]}}, "material": {"preset": "cotton"}}]})";
+  EXPECT_EQ(error_of(text),
+            "scenes/x.json:1:44: /cloths/0/name: expected a name of at most 240 characters (it names "
+            "files such as <name>.<frame>.obj), got 241 characters");
+  const std::string longest =
+      R"({"frames": {"end": 3}, "cloths": [{"name": ")" + std::string(240, 'n') +
+      R"(", "mesh": {"grid": {"size": [1, 1], "resolution": [4, 4]}}, "material": {"preset": "cotton"}}]})";
+  EXPECT_EQ(load_scene_text(longest, kPath, ".").cloths[0].name.size(), 240u);
+}
+
+TEST(SceneLimits, SizesTooLargeOrTooSmallForArithmeticAreLocatedRangeErrors) {
+  // Before: "/cloths/0/mesh: cloth 'c': triangle 0 has zero area", without line:column or the key.
+  EXPECT_EQ(error_of(scene_with(R"({"end": 3})", "{}", R"({"grid": {"size": [1e308, 1e308], "resolution": [4, 4]}})")),
+            "scenes/x.json:1:89: /cloths/0/mesh/grid/size: expected a cloth within 1e+06 m of the origin on each axis, "
+            "got vertex 0 at (-5e+307, 0, -5e+307)");
+  EXPECT_EQ(
+      error_of(scene_with(R"({"end": 3})", "{}", R"({"grid": {"size": [1e-300, 1e-300], "resolution": [4, 4]}})")),
+      "scenes/x.json:1:89: /cloths/0/mesh/grid/size: expected a size at which every triangle has an area > 0 "
+      "m^2, got triangle 0 (vertices 0, 5, 1) with area 0 m^2");
+  const std::string scaled = R"({"frames": {"end": 3}, "cloths": [{"name": "c", "mesh": {"grid": {"size": [1, 1],
+    "resolution": [4, 4]}}, "transform": {"scale": 1e300}, "material": {"preset": "cotton"}}]})";
+  EXPECT_EQ(error_of(scaled),
+            "scenes/x.json:2:52: /cloths/0/transform/scale: expected a cloth within 1e+06 m of the "
+            "origin on each axis, got vertex 0 at (-5e+299, 0, -5e+299)");
 }
 
 }  // namespace

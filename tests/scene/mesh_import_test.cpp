@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <set>
 
 #include "test_util.hpp"
@@ -104,9 +105,52 @@ f 5//2 8//2 7//2 6//2
   EXPECT_EQ(shared.size(), 2u);
 }
 
+TEST(MeshImport, KeepsTheFilesVertexOrder) {
+  // The faces use the vertices last to first: assimp numbers them by first use (3, 2, 0, 1), the file does not.
+  const TriangleMesh mesh =
+      import_mesh(write_obj("order.obj", "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nf 4 3 1\nf 3 2 1\n"));
+  ASSERT_EQ(mesh.positions.size(), 4u);
+  EXPECT_EQ(mesh.positions[0], Vec3(0, 0, 0));
+  EXPECT_EQ(mesh.positions[1], Vec3(1, 0, 0));
+  EXPECT_EQ(mesh.positions[2], Vec3(1, 0, 1));
+  EXPECT_EQ(mesh.positions[3], Vec3(0, 0, 1));
+  EXPECT_EQ(mesh.triangles, (Tris{{3, 2, 0}, {2, 1, 0}}));
+}
+
+TEST(MeshImport, KeepsTheOrderOfCoordinatesWithManyDigits) {
+  // assimp's own float parsing may differ from the correctly rounded float by an ulp: every vertex still matches.
+  std::string text;
+  const int n = 40;
+  for (int i = 0; i < n; ++i) {
+    char line[128];
+    std::snprintf(line, sizeof line, "v %.12f %.12f %.12f\n", 0.1234567891 * i + 1e-7, 0.7 - 0.0123456789013 * i,
+                  1.0 + 0.3333333333337 * (i % 2));
+    text += line;
+  }
+  // A strip: triangles (i, i+1, i+2), written from the last to the first.
+  for (int i = n - 3; i >= 0; --i)
+    text += "f " + std::to_string(i + 1) + " " + std::to_string(i + 2) + " " + std::to_string(i + 3) + "\n";
+  const TriangleMesh mesh = import_mesh(write_obj("digits.obj", text));
+  ASSERT_EQ(mesh.positions.size(), std::size_t(n));
+  for (int i = 0; i < n; ++i) {
+    // assimp reads floats: about 1e-7 relative.
+    EXPECT_TRUE(test::is_near(mesh.positions[i],
+                              Vec3(0.1234567891 * i + 1e-7, 0.7 - 0.0123456789013 * i, 1.0 + 0.3333333333337 * (i % 2)),
+                              0.0, 1e-6))
+        << "vertex " << i;
+  }
+  EXPECT_EQ(mesh.triangles.front(), (Tri{n - 3, n - 2, n - 1}));
+}
+
+TEST(MeshImport, UnusedObjVertexIsAnInputError) {
+  // assimp drops a vertex no face uses; the README says it is an error.
+  EXPECT_EQ(input_error_of(write_obj("unused.obj", "v 0 0 0\nv 1 0 0\n# comment\nv 5 5 5\nv 0 0 1\nf 1 4 2\n")),
+            "vertex 2 (line 4) at (5, 5, 5) is not used by any triangle");
+}
+
 TEST(MeshImport, RepeatedVertexIsDegenerate) {
   EXPECT_EQ(input_error_of(write_obj("rep.obj", "v 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 3 2\nf 1 2 2\n")),
-            "triangle 1 (vertices 0, 2, 2) is degenerate: it repeats a vertex");
+            "triangle 1 (vertices 0, 1, 1) is degenerate: it repeats a vertex");  // the file's numbering
 }
 
 TEST(MeshImport, CollinearTriangleIsDegenerate) {
@@ -114,7 +158,7 @@ TEST(MeshImport, CollinearTriangleIsDegenerate) {
       input_error_of(write_obj("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 0 1\nf 1 4 2\nf 1 2 3\n"));
   // Bounding box diagonal^2 = 2^2 + 1^2 = 5 m^2.
   EXPECT_EQ(message,
-            "triangle 1 (vertices 0, 2, 3) is degenerate: area 0 m^2 is below 1e-12 * bounding-box "
+            "triangle 1 (vertices 0, 1, 2) is degenerate: area 0 m^2 is below 1e-12 * bounding-box "
             "diagonal^2 = 5e-12 m^2");
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include "weft/core/error.hpp"
 #include "weft/scene/grid.hpp"
@@ -83,6 +84,32 @@ std::vector<Pin> read_pins(const Document& doc, const nlohmann::json& value, con
   return pins;
 }
 
+// A placed cloth too large for its arithmetic, or with triangles whose area underflows, is refused at the key that
+// sized it (a transform's scale if given, else the grid's size or the file), instead of as a "zero area" later.
+void check_placed_size(const Document& doc, const Cloth& cloth, const std::string& size_pointer) {
+  for (std::size_t v = 0; v < cloth.positions.size(); ++v) {
+    const Vec3& x = cloth.positions[v];
+    if (!(x.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      std::ostringstream s;
+      s.precision(3);
+      s << "expected a cloth within " << kMaxCoordinate << " m of the origin on each axis, got vertex " << v << " at ("
+        << x.x() << ", " << x.y() << ", " << x.z() << ")";
+      doc.fail(size_pointer, s.str());
+    }
+  }
+  for (std::size_t f = 0; f < cloth.triangles.size(); ++f) {
+    const Tri& t = cloth.triangles[f];
+    const Vec3& a = cloth.positions[t[0]];
+    const double area = 0.5 * (cloth.positions[t[1]] - a).cross(cloth.positions[t[2]] - a).norm();
+    if (!(area > 0.0)) {
+      doc.fail(size_pointer, "expected a size at which every triangle has an area > 0 m^2, got triangle " +
+                                 std::to_string(f) + " (vertices " + std::to_string(t[0]) + ", " +
+                                 std::to_string(t[1]) + ", " + std::to_string(t[2]) + ") with area " +
+                                 format_number(area) + " m^2");
+    }
+  }
+}
+
 }  // namespace
 
 Material read_material(const Document& doc, const nlohmann::json& value, const std::string& pointer) {
@@ -137,6 +164,14 @@ Cloth read_cloth(const Document& doc, const nlohmann::json& value, const std::st
   cloth.triangles = std::move(local.triangles);
   cloth.uvs = std::move(local.uvs);
   cloth.warp_direction = placement.rotation * Vec3::UnitX();
+  const nlohmann::json* transform = r.find("transform");
+  const bool has_scale = transform != nullptr && transform->is_object() && transform->contains("scale");
+  const bool has_translate = transform != nullptr && transform->is_object() && transform->contains("translate");
+  const std::string sized_by = mesh.has("grid") ? mesh.pointer_of("grid") + "/size" : mesh.pointer_of("file");
+  check_placed_size(doc, cloth,
+                    has_scale       ? r.pointer_of("transform") + "/scale"
+                    : has_translate ? r.pointer_of("transform") + "/translate"
+                                    : sized_by);
 
   cloth.material = read_material(doc, r.require("material"), r.pointer_of("material"));
   if (const nlohmann::json* pins = r.find("pins")) {

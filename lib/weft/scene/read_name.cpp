@@ -22,6 +22,12 @@ std::string read_name(ObjectReader& object) {
                                     "a name of letters, digits, '_', '.' and '-' (it names files), other than "
                                     "'.' and '..'");
   }
+  if (name.size() > kMaxNameLength) {
+    object.document().fail(object.pointer_of("name"), "expected a name of at most " + std::to_string(kMaxNameLength) +
+                                                          " characters (it names files such as <name>.<frame>.obj), "
+                                                          "got " +
+                                                          std::to_string(name.size()) + " characters");
+  }
   return name;
 }
 

@@ -7,7 +7,11 @@
 
 namespace weft::scene::detail {
 
-/// Reads the required "name" of `object`: [A-Za-z0-9_.-]+, other than "." and "..".
+/// Longest name: the OBJ output <name>.<frame>.obj must fit a file name (NAME_MAX, 255 bytes) with any frame number
+/// (at most 9 characters, "-10000000") and ".obj": 255 - 1 - 9 - 4 = 241, rounded down.
+inline constexpr std::size_t kMaxNameLength = 240;
+
+/// Reads the required "name" of `object`: 1 to kMaxNameLength of [A-Za-z0-9_.-], not "." or "..".
 std::string read_name(ObjectReader& object);
 
 /// A name and the JSON pointer of the object it names.
