@@ -31,7 +31,7 @@ std::string quoted(const aiString& s) { return "'" + std::string(s.C_Str()) + "'
 
 void check_readable(const std::string& path) {
   // stat() before open(): a FIFO would block open(), and a device has no end.
-  const std::string problem = input_file_problem(path, "animated mesh", kMaxAssetFileBytes);
+  const std::string problem = input_file_problem(path, "skinned mesh", kMaxAssetFileBytes);
   if (!problem.empty()) throw IoError(problem);
   std::ifstream file(path, std::ios::binary);
   if (!file) throw IoError(std::strerror(errno));

@@ -20,18 +20,17 @@ bool Range::contains(double x) const {
 std::string Range::describe(const std::string& noun) const {
   const std::string article = (noun.front() == 'i' ? "an " : "a ");
   // Integer bounds as integers ("10000000", not "1e+07").
-  const auto format_number = [&noun](double x) {
+  const auto bound = [&noun](double x) {
     const bool is_whole = noun == "integer" && std::abs(x) < 1e15 && std::floor(x) == x;
     return is_whole ? std::to_string(static_cast<long long>(x)) : detail::format_number(x);
   };
   const bool has_lo = std::isfinite(lo);
   const bool has_hi = std::isfinite(hi);
   if (has_lo && has_hi) {
-    return article + noun + " in " + (lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) +
-           (hi_open ? ")" : "]");
+    return article + noun + " in " + (lo_open ? "(" : "[") + bound(lo) + ", " + bound(hi) + (hi_open ? ")" : "]");
   }
-  if (has_lo) return article + noun + (lo_open ? " > " : " >= ") + format_number(lo);
-  if (has_hi) return article + noun + (hi_open ? " < " : " <= ") + format_number(hi);
+  if (has_lo) return article + noun + (lo_open ? " > " : " >= ") + bound(lo);
+  if (has_hi) return article + noun + (hi_open ? " < " : " <= ") + bound(hi);
   return article + noun;
 }
 

@@ -1,13 +1,16 @@
 #include "weft/sim/world.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "weft/core/error.hpp"
 #include "weft/integrate/damped_solve.hpp"
 #include "weft/integrate/strain_limit.hpp"
 #include "weft/model/stability.hpp"
 #include "weft/obstacle/build.hpp"
+#include "weft/scene/locate.hpp"
 
 namespace weft::sim {
 namespace {
@@ -74,6 +77,18 @@ World::World(const scene::Scene& scene)
   stable_dt_ = std::min(solver_.dt_max, solver_.integrator == scene::Integrator::kBackwardEuler
                                             ? model::backward_euler_timestep(limits, solver_.cfl, solver_.strain_limit)
                                             : model::stable_timestep(limits, solver_.cfl, solver_.strain_limit));
+  // A frame needing more than kMaxSubstepsPerFrame steps at the stable dt would hold a farm slot for days; below
+  // dt_min the stepper fails at the first step instead (exit 1), so only the steps it would take count.
+  const double substeps = 1.0 / scene.frames.fps / stable_dt_;
+  if (substeps > scene::kMaxSubstepsPerFrame && stable_dt_ >= solver_.dt_min) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "a frame of " << 1.0 / scene.frames.fps << " s at the stable dt " << stable_dt_
+      << " s (the stiffest material on the shortest edge) takes about " << substeps << " substeps; at most "
+      << std::fixed << std::setprecision(0) << scene::kMaxSubstepsPerFrame
+      << " per frame are allowed (coarsen the mesh or soften the material)";
+    throw InputError(scene::message_at(scene, "/frames/fps", m.str()));
+  }
   max_step_displacement_ =
       solver_.max_step_displacement > 0.0 ? solver_.max_step_displacement : 0.5 * system_.shortest_edge;
   for (size_t k = 0; k < contact_.size(); ++k)
