@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The module tests (tests/<module>, not the CLI tests of tests/app) built with AddressSanitizer and
-# UndefinedBehaviorSanitizer in build-asan/; any report fails the run. Run after scripts/setup.sh.
+# UndefinedBehaviorSanitizer in build-asan/; any report fails the run. Run after scripts/setup.sh. Warnings are not
+# errors here: GCC 12 warns falsely inside <regex> under -fsanitize (the Release build of test.sh checks them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWEFT_SANITIZE=ON -DWEFT_WERROR=ON ${WEFT_CMAKE_ARGS:-} \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWEFT_SANITIZE=ON -DWEFT_WERROR=OFF ${WEFT_CMAKE_ARGS:-} \
   >/dev/null
 modules=(core character scene model obstacle integrate collide response cache sim farm)
 targets=()
