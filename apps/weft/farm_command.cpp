@@ -32,10 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// `weft farm status` and `wait` exit codes beyond the README's table.
-constexpr int kInProgress = 6;
-constexpr int kTimedOut = 124;
-
 std::string absolute(const std::string& path) { return fs::absolute(path).lexically_normal().string(); }
 
 // The job of WORK: a chunked shot, a wedge or study manifest, or a regression suite. Everything is checked
@@ -273,7 +269,7 @@ int farm_status_command(const FarmDirArgs& args) {
     std::printf("\n%zu tasks: %zu done, %d failed, %d queued or running\n", statuses.size(),
                 statuses.size() - failed - pending, failed, pending);
     if (failed > 0) std::printf("rerun the failed ones with: weft farm resubmit %s --failed\n", job.dir.c_str());
-    return failed > 0 ? int(ExitCode::kSimulationFailed) : pending > 0 ? kInProgress : 0;
+    return failed > 0 ? int(ExitCode::kSimulationFailed) : pending > 0 ? int(ExitCode::kInProgress) : 0;
   });
 }
 
@@ -334,7 +330,7 @@ int farm_wait_command(const FarmDirArgs& args) {
             list += " " + s.id + " (" + farm::state_name(s.state) + ")";
         std::fprintf(stderr, "weft: error: farm wait: %d tasks still not ended after %g s:%s\n", pending, args.timeout,
                      list.c_str());
-        return kTimedOut;
+        return int(ExitCode::kTimedOut);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(500));
     }

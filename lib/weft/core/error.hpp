@@ -13,6 +13,8 @@ enum class ExitCode : int {
   kIoError = 3,
   kQualityCheckFailed = 4,
   kInterrupted = 5,  ///< SIGTERM or SIGINT: the completed frames and their checkpoint are on disk
+  kInProgress = 6,   ///< `farm status`: no task failed, but some are still queued or running
+  kTimedOut = 124,   ///< `farm wait`: the timeout ran out (124, as timeout(1) exits)
 };
 
 /// Bad scene, bad mesh content or bad usage: exit 2. `what()` reads like a compiler message.
