@@ -15,7 +15,7 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
-#include "weft/cache/atomic_file.hpp"
+#include "weft/core/atomic_file.hpp"
 #include "weft/core/error.hpp"
 #include "weft/farm/build_job.hpp"
 #include "weft/farm/local_scheduler.hpp"
@@ -368,10 +368,10 @@ int farm_collect_command(const FarmDirArgs& args) {
     std::vector<farm::TaskStatus> statuses = reported_statuses(job);
     statuses.pop_back();  // the collect step itself, running now
     const farm::Summary summary = farm::summarize(job, statuses);
-    cache::detail::write_file_atomically(job.dir + "/summary.csv", farm::to_csv(summary.table));
+    write_file_atomically(job.dir + "/summary.csv", farm::to_csv(summary.table));
     std::string text = farm::to_text(summary.table);
     for (const std::string& note : summary.notes) text += note + "\n";
-    cache::detail::write_file_atomically(job.dir + "/summary.txt", text);
+    write_file_atomically(job.dir + "/summary.txt", text);
     std::printf("%s", text.c_str());
     int code = summary.is_complete ? 0 : int(ExitCode::kSimulationFailed);
     if (job.kind == farm::Kind::kStudy) {

@@ -17,8 +17,8 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
-#include "weft/cache/atomic_file.hpp"
 #include "weft/cache/ensure_directory.hpp"
+#include "weft/core/atomic_file.hpp"
 #include "weft/core/error.hpp"
 #include "weft/farm/status.hpp"
 #include "weft/scene/asset_paths.hpp"
@@ -133,8 +133,8 @@ std::vector<sim::StudyRun> prepare(const StudyArgs& args, const std::string& dir
   cache::ensure_directory(dir);
   cache::ensure_directory(dir + "/runs");
   for (const sim::StudyRun& r : ladder)
-    cache::detail::write_file_atomically(dir + "/runs/" + r.name + ".json", variant_text(scene, r));
-  cache::detail::write_file_atomically(dir + "/study.json", manifest_text(args.scene, args, ladder));
+    write_file_atomically(dir + "/runs/" + r.name + ".json", variant_text(scene, r));
+  write_file_atomically(dir + "/study.json", manifest_text(args.scene, args, ladder));
   return ladder;
 }
 
@@ -218,9 +218,8 @@ int collect_study(const std::string& dir, const std::vector<int>* exit_codes) {
     sim::add_errors(cache::diff_caches(reference_cache, dir + "/runs/" + r.run.name + "/cache.h5", window), r, horizon);
   }
   sim::mark_pareto(results);
-  cache::detail::write_file_atomically(dir + "/study.csv", sim::study_csv(results, horizon));
-  cache::detail::write_file_atomically(dir + "/study.svg",
-                                       sim::study_svg(results, "weft study: " + scene_name, floor, horizon));
+  write_file_atomically(dir + "/study.csv", sim::study_csv(results, horizon));
+  write_file_atomically(dir + "/study.svg", sim::study_svg(results, "weft study: " + scene_name, floor, horizon));
   std::printf("\n%-20s %10s %9s %8s %10s %12s %12s %10s %10s %6s %6s %6s\n", "run", "dt_max_s", "cg_tol", "wall_s",
               "substeps", "max_dev_m", "rms_dev_m", "max_rel_%", "pred_rel_%", "pen", "self", "front");
   for (const sim::StudyResult& r : results)

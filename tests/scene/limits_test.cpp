@@ -9,7 +9,7 @@
 
 #include "test_util.hpp"
 #include "weft/core/error.hpp"
-#include "weft/scene/json_reader.hpp"
+#include "weft/core/json_reader.hpp"
 #include "weft/scene/load.hpp"
 #include "weft/scene/memory_estimate.hpp"
 #include "weft/scene/read_text_file.hpp"
@@ -209,8 +209,8 @@ TEST(SceneLimits, AHugeUnknownKeyIsNeitherComparedInFullNorEchoed) {
   // The edit distance of a 1 MiB key to each known key would take a 1 MiB x 12 table each; the length difference
   // already rules them out.
   const std::string key(1 << 20, 'x');
-  EXPECT_EQ(detail::closest_match(key, {"frames", "cloths"}), std::nullopt);
-  EXPECT_EQ(detail::closest_match("fsp", {"frames", "fps"}), std::optional<std::string>("fps"));
+  EXPECT_EQ(weft::closest_match(key, {"frames", "cloths"}), std::nullopt);
+  EXPECT_EQ(weft::closest_match("fsp", {"frames", "fps"}), std::optional<std::string>("fps"));
   const std::string message = error_of(R"({"frames": {"end": 3}, ")" + key + R"(": 1, "cloths": []})");
   EXPECT_EQ(message, "scenes/x.json:1:24: /" + std::string(57, 'x') +
                          "... (1048576 characters): unknown key; expected one of 'version', 'frames', 'gravity', "

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "weft/cache/atomic_file.hpp"
+#include "weft/core/atomic_file.hpp"
 #include "weft/core/error.hpp"
 
 namespace weft::cache {
@@ -136,7 +136,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   file.put<std::uint64_t>(payload.bytes().size());
   file.bytes() += payload.bytes();
   file.put(fnv1a(payload.bytes()));
-  detail::write_file_atomically(path, file.bytes());
+  write_file_atomically(path, file.bytes());
 }
 
 Checkpoint read_checkpoint(const std::string& path) {

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "weft/cache/atomic_file.hpp"
+#include "weft/core/atomic_file.hpp"
 
 namespace weft::cache {
 
@@ -46,7 +46,7 @@ void write_obj(const std::string& path, const Vec3s& positions, const Tris& tria
     append_number(content, t[2] + 1);
     content += '\n';
   }
-  detail::write_file_atomically(path, content);
+  write_file_atomically(path, content);
 }
 
 std::string obj_frame_path(const std::string& dir, const std::string& cloth, int frame) {

@@ -9,7 +9,7 @@
 #include <limits>
 #include <sstream>
 
-#include "weft/cache/atomic_file.hpp"
+#include "weft/core/atomic_file.hpp"
 #include "weft/core/check.hpp"
 #include "weft/core/error.hpp"
 
@@ -140,7 +140,7 @@ RunLog::RunLog(std::string path, std::vector<FrameRecord> kept)
     wall_seconds_sum_ += r.wall_seconds;
     substeps_sum_ += r.substeps;
   }
-  detail::write_file_atomically(lines_path_, text);
+  write_file_atomically(lines_path_, text);
   open_lines("abe");
   write();
 }
@@ -191,7 +191,7 @@ nlohmann::ordered_json RunLog::to_json() const {
 }
 
 void RunLog::write() {
-  detail::write_file_atomically(path_, to_json().dump(2) + "\n");
+  write_file_atomically(path_, to_json().dump(2) + "\n");
   written_frames_ = frames_.size();
   is_written_ = true;
 }

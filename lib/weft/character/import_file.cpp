@@ -5,11 +5,7 @@
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <set>
 #include <string>
@@ -28,14 +24,6 @@ namespace {
 constexpr double kDefaultTicksPerSecond = 25.0;
 
 std::string quoted(const aiString& s) { return "'" + std::string(s.C_Str()) + "'"; }
-
-void check_readable(const std::string& path) {
-  // stat() before open(): a FIFO would block open(), and a device has no end.
-  const std::string problem = input_file_problem(path, "skinned mesh", kMaxAssetFileBytes);
-  if (!problem.empty()) throw IoError(problem);
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw IoError(std::strerror(errno));
-}
 
 const aiAnimation& choose_animation(const aiScene& scene, const AnimationChoice& choice) {
   const int count = static_cast<int>(scene.mNumAnimations);
@@ -158,7 +146,7 @@ Imported import_file(const std::string& path, const AnimationChoice& choice) {
   if (!std::isfinite(choice.offset) || !std::isfinite(choice.speed)) {
     throw InputError("animation offset and speed must be finite");
   }
-  check_readable(path);
+  check_readable(path, "skinned mesh");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, import_flags());
   if (scene == nullptr || scene->mRootNode == nullptr) throw IoError(importer.GetErrorString());

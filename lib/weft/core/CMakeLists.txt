@@ -1,1 +1,1 @@
-weft_module(core DEPS Eigen3::Eigen)
+weft_module(core DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 
 #include "weft/core/error.hpp"
 
@@ -40,6 +41,14 @@ std::string input_file_problem(const std::string& path, const std::string& what,
 void check_input_file(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
   const std::string problem = input_file_problem(path, what, max_bytes);
   if (!problem.empty()) throw IoError(path + ": cannot read " + what + ": " + problem);
+}
+
+void check_readable(const std::string& path, const std::string& what) {
+  // stat() before open(): a FIFO would block open(), and a device has no end.
+  const std::string problem = input_file_problem(path, what, kMaxAssetFileBytes);
+  if (!problem.empty()) throw IoError(problem);
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw IoError(std::strerror(errno));
 }
 
 std::string describe_bytes(double bytes) {

@@ -19,6 +19,11 @@ std::string input_file_problem(const std::string& path, const std::string& what,
 /// most `max_bytes` bytes; REASON is input_file_problem's.
 void check_input_file(const std::string& path, const std::string& what, std::uintmax_t max_bytes);
 
+/// Throws IoError REASON (no path: callers prefix theirs) unless `path` is a regular file of at most
+/// kMaxAssetFileBytes that opens for reading, before a library (assimp) whose own errors would not say why reads
+/// it as a WHAT ("mesh", "skinned mesh"); REASON is input_file_problem's or the system's.
+void check_readable(const std::string& path, const std::string& what);
+
 /// "12.3 MiB", "512 bytes": a size for messages.
 std::string describe_bytes(double bytes);
 

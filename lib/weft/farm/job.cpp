@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "weft/cache/atomic_file.hpp"
 #include "weft/cache/ensure_directory.hpp"
+#include "weft/core/atomic_file.hpp"
 #include "weft/core/error.hpp"
 
 namespace weft::farm {
@@ -90,7 +90,7 @@ std::string job_path(const std::string& dir) { return dir + "/farm.json"; }
 
 void write_job(const Job& job) {
   cache::ensure_directory(job.dir + "/tasks");
-  cache::detail::write_file_atomically(job_path(job.dir), to_json(job).dump(2) + "\n");
+  write_file_atomically(job_path(job.dir), to_json(job).dump(2) + "\n");
 }
 
 Job read_job(const std::string& dir) {

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "weft/cache/atomic_file.hpp"
 #include "weft/cache/ensure_directory.hpp"
+#include "weft/core/atomic_file.hpp"
 #include "weft/core/error.hpp"
 #include "weft/farm/process.hpp"
 
@@ -34,11 +34,11 @@ void write_batch_scripts(const Job& job) {
   cache::ensure_directory(dir);
   const std::string weft = shell_quote(job.weft), farm = shell_quote(job.dir);
   // The array index is a position in farm.json's task list; `weft farm task --index` maps it to the task.
-  cache::detail::write_file_atomically(
-      dir + "/array.sh", script(job, "#SBATCH --output=" + dir + "/%x-%A_%a.out\nexec " + weft + " farm task " + farm +
-                                         " --index \"$SLURM_ARRAY_TASK_ID\"\n"));
-  cache::detail::write_file_atomically(dir + "/task.sh", script(job, "#SBATCH --output=" + dir + "/%x-%j.out\nexec " +
-                                                                         weft + " farm task " + farm + " \"$1\"\n"));
+  write_file_atomically(dir + "/array.sh",
+                        script(job, "#SBATCH --output=" + dir + "/%x-%A_%a.out\nexec " + weft + " farm task " + farm +
+                                        " --index \"$SLURM_ARRAY_TASK_ID\"\n"));
+  write_file_atomically(dir + "/task.sh", script(job, "#SBATCH --output=" + dir + "/%x-%j.out\nexec " + weft +
+                                                          " farm task " + farm + " \"$1\"\n"));
   chmod((dir + "/array.sh").c_str(), 0755);
   chmod((dir + "/task.sh").c_str(), 0755);
 }
@@ -128,7 +128,7 @@ void add_slurm_record(const std::string& dir, const SlurmRecord& record) {
   for (const auto& [id, job] : record.jobs) all.jobs[id] = job;
   for (const auto& s : record.submissions) all.submissions.push_back(s);
   const nlohmann::json j = {{"jobs", all.jobs}, {"submissions", all.submissions}};
-  cache::detail::write_file_atomically(dir + "/slurm.json", j.dump(2) + "\n");
+  write_file_atomically(dir + "/slurm.json", j.dump(2) + "\n");
 }
 
 }  // namespace weft::farm

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "weft/cache/atomic_file.hpp"
 #include "weft/cache/ensure_directory.hpp"
+#include "weft/core/atomic_file.hpp"
 
 namespace weft::farm {
 
@@ -42,7 +42,7 @@ void write_status(const std::string& dir, const TaskStatus& s) {
                             {"pid", s.pid},
                             {"slurm_job", s.slurm_job},
                             {"log", s.log}};
-  cache::detail::write_file_atomically(status_path(dir, s.id), j.dump(2) + "\n");
+  write_file_atomically(status_path(dir, s.id), j.dump(2) + "\n");
 }
 
 std::optional<TaskStatus> read_status(const std::string& dir, const std::string& id) {

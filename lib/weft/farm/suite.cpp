@@ -2,19 +2,16 @@
 
 #include <filesystem>
 
+#include "weft/core/document.hpp"
 #include "weft/core/error.hpp"
+#include "weft/core/json_reader.hpp"
 #include "weft/farm/job.hpp"
-#include "weft/scene/document.hpp"
-#include "weft/scene/json_reader.hpp"
 #include "weft/scene/read_text_file.hpp"
 
 namespace weft::farm {
 namespace {
 
 namespace fs = std::filesystem;
-using scene::detail::Document;
-using scene::detail::ObjectReader;
-using scene::detail::Range;
 
 std::string resolve(const std::string& base_dir, const std::string& path) {
   const fs::path p(path);
@@ -28,7 +25,7 @@ Suite parse_suite(const std::string& text, const std::string& path, const std::s
   ObjectReader root(doc, doc.root(), "", {"tol_abs", "tol_rel", "scenes"});
   const double tol_abs = root.number_or("tol_abs", 0.0, Range::at_least(0.0));
   const double tol_rel = root.number_or("tol_rel", 0.0, Range::at_least(0.0));
-  const nlohmann::json& scenes = scene::detail::read_array(doc, root.require("scenes"), "/scenes", "suite scenes");
+  const nlohmann::json& scenes = read_array(doc, root.require("scenes"), "/scenes", "suite scenes");
   if (scenes.empty()) doc.fail("/scenes", "expected at least one scene");
   Suite suite;
   suite.path = path;
@@ -52,8 +49,7 @@ Suite parse_suite(const std::string& text, const std::string& path, const std::s
     e.tol_abs = r.number_or("tol_abs", tol_abs, Range::at_least(0.0));
     e.tol_rel = r.number_or("tol_rel", tol_rel, Range::at_least(0.0));
     if (const nlohmann::json* frames = r.find("frames")) {
-      const std::vector<int> f =
-          scene::detail::read_integers(doc, *frames, r.pointer_of("frames"), 2, Range::at_least(0.0));
+      const std::vector<int> f = read_integers(doc, *frames, r.pointer_of("frames"), 2, Range::at_least(0.0));
       if (f[0] > f[1]) doc.fail(r.pointer_of("frames"), "expected [first, last] with first <= last");
       e.frames = cache::FrameRange{f[0], f[1]};
     }

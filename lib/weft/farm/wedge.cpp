@@ -3,12 +3,12 @@
 #include <filesystem>
 #include <functional>
 
-#include "weft/cache/atomic_file.hpp"
 #include "weft/cache/ensure_directory.hpp"
+#include "weft/core/atomic_file.hpp"
 #include "weft/core/error.hpp"
+#include "weft/core/json_reader.hpp"
 #include "weft/farm/job.hpp"
 #include "weft/scene/asset_paths.hpp"
-#include "weft/scene/json_reader.hpp"
 #include "weft/scene/load.hpp"
 
 namespace weft::farm {
@@ -72,7 +72,7 @@ bool check_pointer(const Json& scene, const Json::json_pointer& pointer, const s
         if (is_last) return false;
         std::vector<std::string> keys;
         for (const auto& item : at->items()) keys.push_back(item.key());
-        const auto suggestion = scene::detail::closest_match(token, keys);
+        const auto suggestion = closest_match(token, keys);
         throw InputError("wedge: " + prefix + ": no such key in " + path +
                          (suggestion ? " (did you mean '" + *suggestion + "'?)" : ""));
       }
@@ -210,12 +210,12 @@ void write_wedge(const Wedge& wedge, const std::string& dir) {
   for (const WedgeSet& s : wedge.sets) sets.push_back({{"pointer", s.pointer}, {"values", s.values}});
   Json variants = Json::array();
   for (const WedgeVariant& v : wedge.variants) {
-    cache::detail::write_file_atomically(dir + "/" + v.name + ".json", v.text);
+    write_file_atomically(dir + "/" + v.name + ".json", v.text);
     variants.push_back({{"name", v.name}, {"scene", v.name + ".json"}, {"values", v.values}});
   }
   const Json manifest = {
       {"kind", "wedge"}, {"format", 1}, {"scene", wedge.scene}, {"sets", sets}, {"variants", variants}};
-  cache::detail::write_file_atomically(wedge_manifest_path(dir), manifest.dump(2) + "\n");
+  write_file_atomically(wedge_manifest_path(dir), manifest.dump(2) + "\n");
 }
 
 WedgeManifest read_wedge_manifest(const std::string& path, const nlohmann::json& j) {

@@ -6,9 +6,10 @@
 #include <iomanip>
 #include <sstream>
 
+#include "weft/core/document.hpp"
 #include "weft/core/error.hpp"
-#include "weft/scene/document.hpp"
-#include "weft/scene/json_reader.hpp"
+#include "weft/core/json_reader.hpp"
+#include "weft/scene/memory_estimate.hpp"
 #include "weft/scene/read_cloth.hpp"
 #include "weft/scene/read_name.hpp"
 #include "weft/scene/read_obstacle.hpp"
@@ -19,10 +20,6 @@
 namespace weft::scene {
 
 namespace {
-
-using detail::Document;
-using detail::ObjectReader;
-using detail::Range;
 
 constexpr int kFormatVersion = 1;
 
@@ -73,7 +70,7 @@ Solver read_solver(ObjectReader& root) {
                  {"integrator", "dt_max", "dt_min", "strain_limit", "self_collision", "cfl", "max_step_displacement",
                   "cg_tolerance", "cg_max_iterations", "strain_iterations"});
   if (const nlohmann::json* integrator = r.find("integrator")) {
-    const std::string name = detail::read_string(root.document(), *integrator, r.pointer_of("integrator"));
+    const std::string name = read_string(root.document(), *integrator, r.pointer_of("integrator"));
     if (name == "backward_euler") {
       solver.integrator = Integrator::kBackwardEuler;
     } else if (name != "bridson2003") {
@@ -118,12 +115,12 @@ Output read_output(ObjectReader& root, const std::string& scene_path) {
 std::vector<Cloth> read_cloths(ObjectReader& root) {
   const Document& doc = root.document();
   const std::string pointer = root.pointer_of("cloths");
-  const nlohmann::json& list = detail::read_array(doc, root.require("cloths"), pointer, "cloths");
+  const nlohmann::json& list = read_array(doc, root.require("cloths"), pointer, "cloths");
   if (list.empty()) doc.fail_expected(pointer, list, "a non-empty array of cloths");
   std::vector<Cloth> cloths;
   std::vector<detail::NamedObject> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    cloths.push_back(detail::read_cloth(doc, list[i], detail::append_pointer(pointer, std::to_string(i))));
+    cloths.push_back(detail::read_cloth(doc, list[i], append_pointer(pointer, std::to_string(i))));
     names.push_back({cloths.back().name, cloths.back().pointer});
   }
   detail::check_unique_names(doc, names, "cloth");
@@ -135,12 +132,12 @@ std::vector<Obstacle> read_obstacles(ObjectReader& root, const Frames& frames, s
   const nlohmann::json* list = root.find("obstacles");
   if (list == nullptr) return {};
   const std::string pointer = root.pointer_of("obstacles");
-  detail::read_array(doc, *list, pointer, "obstacles");
+  read_array(doc, *list, pointer, "obstacles");
   std::vector<Obstacle> obstacles;
   std::vector<detail::NamedObject> names;
   for (std::size_t i = 0; i < list->size(); ++i) {
     obstacles.push_back(
-        detail::read_obstacle(doc, (*list)[i], detail::append_pointer(pointer, std::to_string(i)), frames, warnings));
+        detail::read_obstacle(doc, (*list)[i], append_pointer(pointer, std::to_string(i)), frames, warnings));
     names.push_back({obstacles.back().name, obstacles.back().pointer});
   }
   detail::check_unique_names(doc, names, "obstacle");
@@ -173,7 +170,7 @@ Scene load_scene_text(const std::string& text, const std::string& path, const st
   scene.solver = read_solver(root);
   check_substeps(root, scene.frames, scene.solver);
   // Meshes are estimated as they are read, each before it is allocated.
-  doc.set_memory(memory_limit(), scene.solver.self_collision);
+  doc.set_memory(memory_limit(), scene.solver.self_collision, kBaseRunBytes);
   scene.cloths = read_cloths(root);
   scene.obstacles = read_obstacles(root, scene.frames, scene.warnings);
   for (Cloth& cloth : scene.cloths)

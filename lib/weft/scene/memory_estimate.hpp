@@ -1,7 +1,7 @@
 #pragma once
-// What a run will hold in memory, from counts known before anything large is allocated, and the memory it may take:
-// a scene that would not fit is refused at the field that made it big instead of dying of bad_alloc (or the OOM
-// killer) minutes later.
+// What a run will hold in memory, from counts known before anything large is allocated: a scene that would not fit
+// (core/memory_limit.hpp says how much may be taken) is refused at the field that made it big instead of dying of
+// bad_alloc (or the OOM killer) minutes later.
 #include <cstdint>
 #include <string>
 
@@ -45,17 +45,5 @@ double mesh_obstacle_memory_bytes(const Shape& shape);
 /// The estimate for the whole scene: base, cloths, obstacle meshes and their fields (a lower bound for fields whose
 /// voxel size the run derives, taken at its coarsest, 1/256 of the mesh's diagonal, and 3 voxels each side).
 double run_memory_bytes(const Scene& scene);
-
-/// The memory a run may take, bytes, and where that figure comes from.
-struct MemoryLimit {
-  double bytes = 0.0;
-  std::string source;  ///< "the machine's physical memory" or "WEFT_MAX_MEMORY"
-};
-/// WEFT_MAX_MEMORY when set (bytes, or with a K, M, G or T suffix in powers of 1024; InputError if it is not such a
-/// number), else the machine's physical memory (sysconf(_SC_PHYS_PAGES) * page size).
-MemoryLimit memory_limit();
-
-/// "1.5 GiB" (binary units, 3 digits).
-std::string format_bytes(double bytes);
 
 }  // namespace weft::scene

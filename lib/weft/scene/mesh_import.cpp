@@ -37,14 +37,6 @@ std::string format_position(const Vec3& p) {
   return s.str();
 }
 
-void check_readable(const std::string& path) {
-  // stat() before open(): a FIFO would block open(), and a device has no end.
-  const std::string problem = input_file_problem(path, "mesh", kMaxAssetFileBytes);
-  if (!problem.empty()) throw IoError(problem);
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw IoError(std::strerror(errno));
-}
-
 // Whether `path` ends in ".obj", in any case.
 bool is_obj(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -171,7 +163,7 @@ void keep_obj_order(const std::string& path, TriangleMesh& mesh) {
 }  // namespace
 
 TriangleMesh import_mesh(const std::string& path) {
-  check_readable(path);
+  check_readable(path, "mesh");
   Assimp::Importer importer;
   // No aiProcess_FindDegenerates or aiProcess_FindInvalidData: they would drop or fix data silently.
   const aiScene* scene =

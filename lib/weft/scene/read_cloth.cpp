@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "weft/core/error.hpp"
+#include "weft/core/json_reader.hpp"
 #include "weft/scene/grid.hpp"
-#include "weft/scene/json_reader.hpp"
 #include "weft/scene/memory_estimate.hpp"
 #include "weft/scene/mesh_import.hpp"
 #include "weft/scene/presets.hpp"

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "weft/scene/document.hpp"
+#include "weft/core/document.hpp"
 #include "weft/scene/scene.hpp"
 
 namespace weft::scene::detail {

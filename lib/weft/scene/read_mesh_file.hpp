@@ -4,7 +4,7 @@
 #include <string>
 
 #include "weft/core/error.hpp"
-#include "weft/scene/json_reader.hpp"
+#include "weft/core/json_reader.hpp"
 #include "weft/scene/triangle_mesh.hpp"
 
 namespace weft::scene::detail {

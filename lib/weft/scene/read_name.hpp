@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "weft/scene/json_reader.hpp"
+#include "weft/core/json_reader.hpp"
 
 namespace weft::scene::detail {
 

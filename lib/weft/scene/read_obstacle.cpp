@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "weft/scene/json_reader.hpp"
+#include "weft/core/json_reader.hpp"
 #include "weft/scene/memory_estimate.hpp"
 #include "weft/scene/read_mesh_shape.hpp"
 #include "weft/scene/read_name.hpp"

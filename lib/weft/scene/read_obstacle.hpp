@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "weft/scene/document.hpp"
+#include "weft/core/document.hpp"
 #include "weft/scene/scene.hpp"
 
 namespace weft::scene::detail {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "weft/scene/json_reader.hpp"
+#include "weft/core/json_reader.hpp"
 
 namespace weft::scene::detail {
 

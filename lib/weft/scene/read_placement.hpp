@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "weft/core/document.hpp"
 #include "weft/core/transform.hpp"
-#include "weft/scene/document.hpp"
 #include "weft/scene/scene.hpp"
 
 namespace weft::scene::detail {

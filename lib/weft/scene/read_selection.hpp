@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "weft/scene/json_reader.hpp"
+#include "weft/core/json_reader.hpp"
 #include "weft/scene/scene.hpp"
 
 namespace weft::scene::detail {

@@ -40,7 +40,7 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
   p.dt = std::min(scene.solver.dt_max, world.stable_dt());
   p.substeps_per_frame = std::ceil(1.0 / scene.frames.fps / p.dt);
   p.memory_bytes = scene::run_memory_bytes(scene);
-  p.memory_limit = scene::memory_limit();
+  p.memory_limit = weft::memory_limit();
 
   const bool has_obstacles = !scene.obstacles.empty();
   long mesh_obstacles = 0, deforming = 0;

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "weft/core/memory_limit.hpp"
 #include "weft/scene/memory_estimate.hpp"
 #include "weft/scene/scene.hpp"
 #include "weft/sim/world.hpp"
@@ -24,7 +25,7 @@ struct Plan {
   double substeps_per_frame = 0.0;   ///< estimate at that dt (contacts may halve it)
   std::vector<std::string> outputs;  ///< files the run will write
   double memory_bytes = 0.0;         ///< estimate of the run's peak memory (scene/memory_estimate.hpp)
-  scene::MemoryLimit memory_limit;   ///< what the loader held it against
+  MemoryLimit memory_limit;          ///< what the loader held it against
 };
 
 Plan make_plan(const scene::Scene& scene, const World& world, const std::string& output_dir);

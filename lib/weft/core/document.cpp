@@ -1,10 +1,10 @@
-#include "weft/scene/document.hpp"
+#include "weft/core/document.hpp"
 
 #include <algorithm>
 
 #include "weft/core/error.hpp"
 
-namespace weft::scene::detail {
+namespace weft {
 
 namespace {
 
@@ -100,9 +100,10 @@ void Document::note_asset(const std::string& resolved) const {
   if (std::find(assets_.begin(), assets_.end(), resolved) == assets_.end()) assets_.push_back(resolved);
 }
 
-void Document::set_memory(const MemoryLimit& limit, bool self_collision) {
+void Document::set_memory(const MemoryLimit& limit, bool self_collision, double base_bytes) {
   memory_limit_ = limit;
   has_self_collision_ = self_collision;
+  memory_bytes_ += base_bytes;
 }
 
 void Document::charge_memory(const std::string& pointer, double bytes, const std::string& what) const {
@@ -164,4 +165,4 @@ std::string Document::describe(const std::string& pointer, const nlohmann::json&
   }
 }
 
-}  // namespace weft::scene::detail
+}  // namespace weft

@@ -1,4 +1,4 @@
-#include "weft/scene/source_map.hpp"
+#include "weft/core/source_map.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "weft/core/check.hpp"
 
-namespace weft::scene::detail {
+namespace weft {
 
 namespace {
 
@@ -264,4 +264,4 @@ void SourceMap::scan() {
   }
 }
 
-}  // namespace weft::scene::detail
+}  // namespace weft

@@ -1,4 +1,4 @@
-#include "weft/cache/atomic_file.hpp"
+#include "weft/core/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -6,7 +6,7 @@
 
 #include "weft/core/error.hpp"
 
-namespace weft::cache::detail {
+namespace weft {
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   // rename() replaces `path` in one step, so readers and killed runs see the old file or the new one. There is no
@@ -29,4 +29,4 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   }
 }
 
-}  // namespace weft::cache::detail
+}  // namespace weft

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "weft/core/document.hpp"
 #include "weft/core/types.hpp"
-#include "weft/scene/document.hpp"
 
-namespace weft::scene::detail {
+namespace weft {
 
 /// An interval of allowed numbers, open or closed at each end; infinite ends are unbounded.
 struct Range {
@@ -128,4 +128,4 @@ class ObjectReader {
   std::vector<bool> is_read_;
 };
 
-}  // namespace weft::scene::detail
+}  // namespace weft

@@ -1,11 +1,11 @@
-#include "weft/scene/json_reader.hpp"
+#include "weft/core/json_reader.hpp"
 
 #include <gtest/gtest.h>
 
 #include "weft/core/check.hpp"
 #include "weft/core/error.hpp"
 
-namespace weft::scene::detail {
+namespace weft {
 namespace {
 
 TEST(JsonReader, EditDistanceCountsTranspositionsAsOneEdit) {
@@ -76,4 +76,4 @@ TEST(JsonReader, ReadingAnUndeclaredKeyIsAnInternalError) {
 }
 
 }  // namespace
-}  // namespace weft::scene::detail
+}  // namespace weft

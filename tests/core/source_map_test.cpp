@@ -1,8 +1,8 @@
-#include "weft/scene/source_map.hpp"
+#include "weft/core/source_map.hpp"
 
 #include <gtest/gtest.h>
 
-namespace weft::scene::detail {
+namespace weft {
 namespace {
 
 void expect_at(TextLocation where, int line, int column) {
@@ -83,4 +83,4 @@ TEST(SourceMap, LocationInTextPastTheEndIsAfterTheLastCharacter) {
 }
 
 }  // namespace
-}  // namespace weft::scene::detail
+}  // namespace weft

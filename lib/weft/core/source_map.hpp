@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace weft::scene::detail {
+namespace weft {
 
 /// A 1-based position in a text; `column` counts UTF-8 code points, so a tab or an accented letter is one column.
 struct TextLocation {
@@ -74,4 +74,4 @@ TextLocation location_in(const std::string& text, std::size_t offset);
 /// Appends one reference token to a JSON pointer, escaping '~' as "~0" and '/' as "~1" (RFC 6901).
 std::string append_pointer(const std::string& pointer, const std::string& token);
 
-}  // namespace weft::scene::detail
+}  // namespace weft

@@ -1,13 +1,14 @@
 #pragma once
-// A parsed scene text with its source map: the one place that formats "file:line:column: pointer: message".
+// A parsed JSON text (a scene, a suite) with its source map: the one place that formats
+// "file:line:column: pointer: message".
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "weft/scene/memory_estimate.hpp"
-#include "weft/scene/source_map.hpp"
+#include "weft/core/memory_limit.hpp"
+#include "weft/core/source_map.hpp"
 
-namespace weft::scene::detail {
+namespace weft {
 
 /// A JSON text, parsed and mapped, that turns a JSON pointer into a compiler-style InputError.
 class Document {
@@ -17,7 +18,7 @@ class Document {
 
   /// The parsed document.
   const nlohmann::json& root() const { return root_; }
-  /// The scene path as given, for messages.
+  /// The file path as given, for messages.
   const std::string& path() const { return path_; }
   /// Directory that relative asset paths resolve against.
   const std::string& base_dir() const { return base_dir_; }
@@ -39,12 +40,14 @@ class Document {
   /// A short description of `value` for "got ...": numbers as written, strings quoted, "an object", ...
   std::string describe(const std::string& pointer, const nlohmann::json& value) const;
 
-  /// Records a file the scene reads (resolved path), once, in reading order; the loader lists them in Scene::assets.
+  /// Records a file the text refers to (resolved path), once, in reading order; the scene loader lists them in
+  /// Scene::assets.
   void note_asset(const std::string& resolved) const;
   const std::vector<std::string>& assets() const { return assets_; }
 
-  /// Sets the memory a run may take and whether the scene has self-collision (it costs memory per cloth element).
-  void set_memory(const MemoryLimit& limit, bool self_collision);
+  /// Sets the memory a run may take, whether the scene has self-collision (it costs memory per cloth element), and
+  /// adds `base_bytes`, what a run holds beyond what is charged, to the estimate.
+  void set_memory(const MemoryLimit& limit, bool self_collision, double base_bytes);
   /// Whether the scene has self-collision, for estimates of what it will hold.
   bool has_self_collision() const { return has_self_collision_; }
   /// Adds `bytes` (what `what` will hold, e.g. "cloth 'shirt': 4096 vertices, 8000 triangles") to the run's estimate;
@@ -59,7 +62,7 @@ class Document {
   mutable std::vector<std::string> assets_;
   MemoryLimit memory_limit_{std::numeric_limits<double>::infinity(), "no limit"};
   bool has_self_collision_ = false;
-  mutable double memory_bytes_ = kBaseRunBytes;
+  mutable double memory_bytes_ = 0.0;
   std::string path_;
   std::string base_dir_;
   nlohmann::json root_;
@@ -69,4 +72,4 @@ class Document {
 /// The reason part of a nlohmann exception message, without its "[json.exception...] parse error at ...: " prefix.
 std::string nlohmann_reason(const std::string& what);
 
-}  // namespace weft::scene::detail
+}  // namespace weft

@@ -1,4 +1,4 @@
-#include "weft/scene/json_reader.hpp"
+#include "weft/core/json_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "weft/core/check.hpp"
 #include "weft/core/error.hpp"
 
-namespace weft::scene::detail {
+namespace weft {
 
 bool Range::contains(double x) const {
   const bool above = lo_open ? x > lo : x >= lo;
@@ -22,7 +22,7 @@ std::string Range::describe(const std::string& noun) const {
   // Integer bounds as integers ("10000000", not "1e+07").
   const auto bound = [&noun](double x) {
     const bool is_whole = noun == "integer" && std::abs(x) < 1e15 && std::floor(x) == x;
-    return is_whole ? std::to_string(static_cast<long long>(x)) : detail::format_number(x);
+    return is_whole ? std::to_string(static_cast<long long>(x)) : format_number(x);
   };
   const bool has_lo = std::isfinite(lo);
   const bool has_hi = std::isfinite(hi);
@@ -276,4 +276,4 @@ void ObjectReader::finish() const {
   }
 }
 
-}  // namespace weft::scene::detail
+}  // namespace weft
