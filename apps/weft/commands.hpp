@@ -94,9 +94,6 @@ int farm_resubmit_command(const FarmDirArgs& args);
 int farm_wait_command(const FarmDirArgs& args);
 int farm_task_command(const FarmDirArgs& args);
 int farm_collect_command(const FarmDirArgs& args);
-/// The collect step of a study folder: errors, study.csv, study.svg and the table from its finished runs.
-/// `exit_codes` per run of study.json when known, else read from the runs' status or run.json.
-int collect_study(const std::string& dir, const std::vector<int>* exit_codes);
 int study_command(const StudyArgs& args);
 int check_command(const std::string& scene);
 int ccd_command(const CcdArgs& args);

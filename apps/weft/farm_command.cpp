@@ -23,6 +23,7 @@
 #include "weft/farm/run_task.hpp"
 #include "weft/farm/slurm.hpp"
 #include "weft/farm/status.hpp"
+#include "weft/farm/study_collect.hpp"
 #include "weft/farm/summary.hpp"
 #include "weft/scene/load.hpp"
 #include "weft/scene/read_text_file.hpp"
@@ -375,8 +376,9 @@ int farm_collect_command(const FarmDirArgs& args) {
     std::printf("%s", text.c_str());
     int code = summary.is_complete ? 0 : int(ExitCode::kSimulationFailed);
     if (job.kind == farm::Kind::kStudy) {
-      const int study = collect_study(job.collect.info.value("study", job.dir), nullptr);
-      if (study != 0 && code == 0) code = study;
+      const farm::StudyReport study = farm::collect_study(job.collect.info.value("study", job.dir));
+      std::printf("%s", farm::study_table(study).c_str());
+      if (!study.is_complete && code == 0) code = int(ExitCode::kSimulationFailed);
     }
     std::printf("wrote %s/summary.csv and %s/summary.txt\n", job.dir.c_str(), job.dir.c_str());
     return code;

@@ -1,1 +1,1 @@
-weft_module(farm DEPS weft::scene weft::cache nlohmann_json::nlohmann_json)
+weft_module(farm DEPS weft::sim weft::scene weft::cache nlohmann_json::nlohmann_json)

@@ -34,6 +34,14 @@ int wait_exit_code(pid_t pid) {
   return exit_code_of(status);
 }
 
+std::pair<pid_t, int> wait_any_child() {
+  int status = 0;
+  pid_t pid = -1;
+  while ((pid = waitpid(-1, &status, 0)) < 0)
+    if (errno != EINTR) throw IoError("waiting for a child process: " + std::string(std::strerror(errno)));
+  return {pid, exit_code_of(status)};
+}
+
 Captured run_captured(const std::vector<std::string>& command) {
   std::vector<std::string> args = command;
   std::vector<char*> argv = c_argv(args);

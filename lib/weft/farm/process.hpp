@@ -3,6 +3,7 @@
 #include <sys/types.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace weft::farm {
@@ -22,6 +23,9 @@ pid_t spawn_logged(const std::vector<std::string>& argv, const std::string& log,
 
 /// Waits for `pid` (retrying when a signal interrupts) and returns its exit code, 128 + N for signal N.
 int wait_exit_code(pid_t pid);
+
+/// Waits for any child process (retrying when a signal interrupts); returns its pid and exit code as above.
+std::pair<pid_t, int> wait_any_child();
 
 /// The exit code of a waitpid() status: the exit status, or 128 + N for signal N.
 int exit_code_of(int status);

@@ -1,13 +1,13 @@
 #pragma once
 // `weft study`: error against run time. A ladder of accuracy settings, each run compared with a reference run at a
-// finer setting; the table, its CSV and a log-log plot with the Pareto front.
+// finer setting; the errors, the Pareto front and the CSV (the plot: study_plot.hpp).
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "weft/cache/cache_diff.hpp"
 
-namespace weft::sim {
+namespace weft::farm {
 
 /// One run of the ladder.
 struct StudyRun {
@@ -66,10 +66,4 @@ void mark_pareto(std::vector<StudyResult>& results);
 /// study.csv: a header and one row per run.
 /// `horizon` is the predictable horizon's frame, written in every row.
 std::string study_csv(const std::vector<StudyResult>& results, int horizon = std::numeric_limits<int>::max());
-/// A log-log SVG of max relative deviation against wall time: one labelled point per run, the front joined.
-/// `floor` (a fraction of the diagonal, or <= 0 for none) is drawn as a dashed line: the chaos floor. With a
-/// `horizon` frame before the shot's end, each run's error up to it is drawn too, hollow and joined dashed.
-std::string study_svg(const std::vector<StudyResult>& results, const std::string& title, double floor = 0.0,
-                      int horizon = std::numeric_limits<int>::max());
-
-}  // namespace weft::sim
+}  // namespace weft::farm

@@ -1,9 +1,11 @@
 // The study's ladder, Pareto front and outputs, on made-up results.
-#include "weft/sim/study.hpp"
+#include "weft/farm/study.hpp"
 
 #include <gtest/gtest.h>
 
-namespace weft::sim {
+#include "weft/farm/study_plot.hpp"
+
+namespace weft::farm {
 namespace {
 
 TEST(Study, LadderHalvesDtAndToleranceAndEndsWithAFinerReference) {
@@ -105,4 +107,4 @@ TEST(Study, PredictableErrorsCountOnlyFramesUpToTheHorizon) {
 }
 
 }  // namespace
-}  // namespace weft::sim
+}  // namespace weft::farm
