@@ -7,18 +7,14 @@
 #include "errors.hpp"
 #include "weft/core/error.hpp"
 #include "weft/farm/wedge.hpp"
-#include "weft/scene/read_text_file.hpp"
 
 namespace weft::app {
 
 int wedge_command(const WedgeArgs& args) {
   return guarded(args.scene, [&] {
-    std::vector<farm::WedgeSet> sets;
-    for (const std::string& s : args.sets) sets.push_back(farm::parse_wedge_set(s));
-    const farm::Wedge wedge = farm::expand_wedge(args.scene, scene::read_text_file(args.scene, "scene"), sets);
     const std::string dir =
         args.output_dir.empty() ? "wedge/" + std::filesystem::path(args.scene).stem().string() : args.output_dir;
-    farm::write_wedge(wedge, dir);
+    const farm::Wedge wedge = farm::make_wedge(args.scene, args.sets, dir);
     for (const farm::WedgeVariant& v : wedge.variants) std::printf("  %s\n", v.name.c_str());
     std::printf("wrote %zu variants and %s; run them with weft farm submit %s --scheduler local|slurm\n",
                 wedge.variants.size(), farm::wedge_manifest_path(dir).c_str(), farm::wedge_manifest_path(dir).c_str());

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "weft/cache/ensure_directory.hpp"
+#include "weft/core/error.hpp"
 #include "weft/farm/process.hpp"
 #include "weft/farm/status.hpp"
 
@@ -80,6 +81,15 @@ int run_task(const Job& job, const Task& task, const TaskRunOptions& options) {
                     std::to_string(s.wall_seconds) + " s" + (s.reason.empty() ? "" : ": " + s.reason) + "\n");
   write_status(job.dir, s);
   return code;
+}
+
+int run_job_task(const std::string& dir, int index, const std::string& id, const TaskRunOptions& options) {
+  const Job job = read_job(dir);
+  if (index >= 0 && std::size_t(index) >= job.tasks.size())
+    throw InputError("farm task: --index " + std::to_string(index) + ": the job has " +
+                     std::to_string(job.tasks.size()) + " tasks");
+  const Task& task = index >= 0 ? job.tasks[std::size_t(index)] : find_task(job, id);
+  return run_task(job, task, options);
 }
 
 }  // namespace weft::farm

@@ -22,4 +22,8 @@ struct TaskRunOptions {
 /// interrupted `weft run`, whose checkpoint lets a rerun resume), and no later step starts.
 int run_task(const Job& job, const Task& task, const TaskRunOptions& options);
 
+/// Runs the task of DIR/farm.json at position `index` (a Slurm array index) or, when `index` < 0, with id `id`, as
+/// run_task. InputError when there is no such task.
+int run_job_task(const std::string& dir, int index, const std::string& id, const TaskRunOptions& options);
+
 }  // namespace weft::farm

@@ -10,6 +10,7 @@
 #include "weft/farm/job.hpp"
 #include "weft/scene/asset_paths.hpp"
 #include "weft/scene/load.hpp"
+#include "weft/scene/read_text_file.hpp"
 
 namespace weft::farm {
 namespace {
@@ -216,6 +217,14 @@ void write_wedge(const Wedge& wedge, const std::string& dir) {
   const Json manifest = {
       {"kind", "wedge"}, {"format", 1}, {"scene", wedge.scene}, {"sets", sets}, {"variants", variants}};
   write_file_atomically(wedge_manifest_path(dir), manifest.dump(2) + "\n");
+}
+
+Wedge make_wedge(const std::string& scene_path, const std::vector<std::string>& sets, const std::string& dir) {
+  std::vector<WedgeSet> parsed;
+  for (const std::string& s : sets) parsed.push_back(parse_wedge_set(s));
+  Wedge wedge = expand_wedge(scene_path, scene::read_text_file(scene_path, "scene"), parsed);
+  write_wedge(wedge, dir);
+  return wedge;
 }
 
 WedgeManifest read_wedge_manifest(const std::string& path, const nlohmann::json& j) {

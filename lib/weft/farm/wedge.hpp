@@ -43,6 +43,10 @@ std::string wedge_manifest_path(const std::string& dir);
 /// no manifest (an older one is removed first).
 void write_wedge(const Wedge& wedge, const std::string& dir);
 
+/// `weft wedge`: parses each "POINTER=V1,V2,..." of `sets`, reads and expands the scene at `scene_path` and writes
+/// the wedge to `dir` (write_wedge); returns it.
+Wedge make_wedge(const std::string& scene_path, const std::vector<std::string>& sets, const std::string& dir);
+
 /// A wedge manifest as read back.
 struct WedgeManifest {
   std::string scene;                  ///< the source scene
