@@ -3,11 +3,11 @@
 #include <sys/stat.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 
 #include "weft/core/error.hpp"
+#include "weft/core/memory_limit.hpp"
 
 namespace weft {
 
@@ -32,8 +32,8 @@ std::string input_file_problem(const std::string& path, const std::string& what,
   if (!S_ISREG(st.st_mode)) return std::string("is ") + kind_of(st.st_mode) + "; only regular files are read";
   const auto size = static_cast<std::uintmax_t>(st.st_size);
   if (size > max_bytes) {
-    return "it has " + describe_bytes(static_cast<double>(size)) + ", more than the " +
-           describe_bytes(static_cast<double>(max_bytes)) + " weft reads for a " + what;
+    return "it has " + format_bytes(static_cast<double>(size)) + ", more than the " +
+           format_bytes(static_cast<double>(max_bytes)) + " weft reads for a " + what;
   }
   return "";
 }
@@ -49,19 +49,6 @@ void check_readable(const std::string& path, const std::string& what) {
   if (!problem.empty()) throw IoError(problem);
   std::ifstream file(path, std::ios::binary);
   if (!file) throw IoError(std::strerror(errno));
-}
-
-std::string describe_bytes(double bytes) {
-  static const char* const kUnits[] = {"KiB", "MiB", "GiB", "TiB", "PiB"};
-  if (bytes < 1024.0) return std::to_string(static_cast<long long>(bytes)) + " bytes";
-  int unit = -1;
-  while (bytes >= 1024.0 && unit + 1 < 5) {
-    bytes /= 1024.0;
-    ++unit;
-  }
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.3g %s", bytes, kUnits[unit]);
-  return buffer;
 }
 
 }  // namespace weft

@@ -24,7 +24,4 @@ void check_input_file(const std::string& path, const std::string& what, std::uin
 /// it as a WHAT ("mesh", "skinned mesh"); REASON is input_file_problem's or the system's.
 void check_readable(const std::string& path, const std::string& what);
 
-/// "12.3 MiB", "512 bytes": a size for messages.
-std::string describe_bytes(double bytes);
-
 }  // namespace weft
