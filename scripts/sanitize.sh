@@ -6,9 +6,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWEFT_SANITIZE=ON -DWEFT_WERROR=OFF ${WEFT_CMAKE_ARGS:-} \
   >/dev/null
-modules=(core character scene model obstacle integrate collide response cache sim farm)
 targets=()
-for m in "${modules[@]}"; do [ -d "tests/$m" ] && targets+=("test_$m"); done
+for d in tests/*/; do
+  m=$(basename "$d")
+  if grep -qs "weft_test(" "$d/CMakeLists.txt"; then targets+=("test_$m"); fi
+done
 cmake --build build-asan -j"$(nproc)" --target weft "${targets[@]}"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 cd build-asan
