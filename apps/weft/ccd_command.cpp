@@ -1,4 +1,4 @@
-// `weft ccd FILE...`: the conservative CCD (lib/weft/collide) against benchmark queries with exact ground truth.
+// `weft ccd FILE...`: the conservative CCD (lib/weft/collision) against benchmark queries with exact ground truth.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -8,8 +8,8 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
-#include "weft/collide/ccd.hpp"
-#include "weft/collide/ccd_queries.hpp"
+#include "weft/collision/ccd.hpp"
+#include "weft/collision/ccd_queries.hpp"
 #include "weft/core/error.hpp"
 
 namespace weft::app {
@@ -31,26 +31,26 @@ struct Tally {
   }
 };
 
-collide::QueryKind kind_of(const std::string& path, const std::string& forced) {
-  if (forced == "vf") return collide::QueryKind::kVertexFace;
-  if (forced == "ee") return collide::QueryKind::kEdgeEdge;
-  if (const auto kind = collide::kind_from_path(path)) return *kind;
+collision::QueryKind kind_of(const std::string& path, const std::string& forced) {
+  if (forced == "vf") return collision::QueryKind::kVertexFace;
+  if (forced == "ee") return collision::QueryKind::kEdgeEdge;
+  if (const auto kind = collision::kind_from_path(path)) return *kind;
   throw InputError(path +
                    ": cannot tell vertex-face from edge-edge queries (no vertex-face/ or edge-edge/ folder, no "
                    "vf/ee at the end of the name); pass --kind vf or --kind ee");
 }
 
 // Runs every query of `file`, printing each missed one to stderr.
-Tally run_queries(const collide::QueryFile& file, double min_distance, const collide::CcdSettings& settings) {
+Tally run_queries(const collision::QueryFile& file, double min_distance, const collision::CcdSettings& settings) {
   Tally tally;
   std::vector<char> reported(file.queries.size());
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t q = 0; q < file.queries.size(); ++q) {
-    const collide::CcdQuery& query = file.queries[q];
+    const collision::CcdQuery& query = file.queries[q];
     double toi = 0.0;
-    reported[q] = file.kind == collide::QueryKind::kVertexFace
-                      ? collide::vertex_face_ccd(query.t0, query.t1, min_distance, &toi, settings)
-                      : collide::edge_edge_ccd(query.t0, query.t1, min_distance, &toi, settings);
+    reported[q] = file.kind == collision::QueryKind::kVertexFace
+                      ? collision::vertex_face_ccd(query.t0, query.t1, min_distance, &toi, settings)
+                      : collision::edge_edge_ccd(query.t0, query.t1, min_distance, &toi, settings);
   }
   tally.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (std::size_t q = 0; q < file.queries.size(); ++q) {
@@ -79,23 +79,23 @@ int ccd_command(const CcdArgs& args) {
     if (!args.truth.empty() && args.files.size() != 1)
       throw InputError("--truth: names the truth of one query file, but " + std::to_string(args.files.size()) +
                        " were given");
-    std::vector<collide::QueryFile> files;
+    std::vector<collision::QueryFile> files;
     for (const std::string& path : args.files) {
       // An unreadable file is an I/O error (exit 3) before its name is asked for a kind.
       if (!std::ifstream(path)) throw IoError(path + ": cannot open file");
-      files.push_back(collide::read_query_file(path, kind_of(path, args.kind), args.truth));
+      files.push_back(collision::read_query_file(path, kind_of(path, args.kind), args.truth));
     }
 
     int width = 5;
-    for (const collide::QueryFile& f : files) width = std::max(width, int(f.path.size()));
+    for (const collision::QueryFile& f : files) width = std::max(width, int(f.path.size()));
     std::printf("%-*s  %-4s %8s %6s %7s %13s %10s\n", width, "file", "kind", "queries", "true", "missed",
                 "false alarms", "us/query");
-    collide::CcdSettings settings;
+    collision::CcdSettings settings;
     settings.tolerance = args.tolerance;
     Tally total;
-    for (const collide::QueryFile& f : files) {
+    for (const collision::QueryFile& f : files) {
       const Tally t = run_queries(f, args.min_distance, settings);
-      print_row(width, f.path, f.kind == collide::QueryKind::kVertexFace ? "vf" : "ee", t);
+      print_row(width, f.path, f.kind == collision::QueryKind::kVertexFace ? "vf" : "ee", t);
       total.add(t);
     }
     print_row(width, "total", "", total);

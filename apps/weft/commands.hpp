@@ -24,7 +24,7 @@ struct CcdArgs {
   std::string truth;               ///< truth JSON of the single 6-column file; empty: the dataset's layout
   std::string kind;                ///< "vf", "ee", or empty: from each path
   double min_distance = 0.0;       ///< m
-  double tolerance = 1e-6;         ///< codomain tolerance of the inclusion test, m (collide::CcdSettings)
+  double tolerance = 1e-6;         ///< codomain tolerance of the inclusion test, m (collision::CcdSettings)
 };
 
 /// `weft diff A B`: arguments (README.md, "Commands")

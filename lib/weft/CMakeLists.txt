@@ -1,12 +1,15 @@
-# One target per pipeline stage; each links only the stages before it (../shared/STYLE.md).
+# One target per pipeline stage; each links only the stages before it (../shared/STYLE.md), and includes only their
+# headers (scripts/check_layers.sh, run by ctest).
 add_subdirectory(core)
 add_subdirectory(character)
 add_subdirectory(scene)
 add_subdirectory(model)
-add_subdirectory(obstacle)
 add_subdirectory(integrate)
-add_subdirectory(collide)
+add_subdirectory(obstacle)
+add_subdirectory(proximity)
+add_subdirectory(collision)
 add_subdirectory(response)
+add_subdirectory(failsafe)
 add_subdirectory(cache)
 add_subdirectory(sim)
 add_subdirectory(farm)

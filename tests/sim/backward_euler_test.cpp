@@ -2,7 +2,7 @@
 // on stiff cloth, and at rest in the same shape as the default scheme.
 #include <gtest/gtest.h>
 
-#include "weft/integrate/strain_limit.hpp"
+#include "weft/response/strain_limit.hpp"
 #include "weft/scene/load.hpp"
 #include "weft/sim/stepper.hpp"
 #include "weft/sim/world.hpp"
@@ -40,7 +40,7 @@ TEST(BackwardEuler, StiffClothIsStableAtStepsFarPastTheExplicitLimit) {
   for (const Vec3& v : world.state().v) speed = std::max(speed, v.norm());
   // No explosion: no point is faster than a free fall over the sheet's whole length, sqrt(2 g 0.5 m) = 3.13 m/s.
   EXPECT_LT(speed, 3.13);
-  EXPECT_LE(integrate::max_edge_strain(world.system(), world.state().x), be.solver.strain_limit * 1.01);
+  EXPECT_LE(response::max_edge_strain(world.system(), world.state().x), be.solver.strain_limit * 1.01);
 }
 
 TEST(BackwardEuler, ComesToRestInTheShapeTheDefaultSchemeGives) {

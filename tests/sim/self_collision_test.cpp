@@ -47,7 +47,7 @@ TEST(SelfCollision, WithoutItTheSameSheetsPassThroughEachOther) {
   World world(s);
   Stepper stepper(world);
   for (int f = 2; f <= s.frames.end; ++f) stepper.advance_to(s.frames.time_of(f), f);
-  const SelfContact audit(world.system());
+  const failsafe::SelfContact audit(world.system());
   EXPECT_GT(audit.intersections(world.state().x), 0);
 }
 

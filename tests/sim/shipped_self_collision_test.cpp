@@ -68,7 +68,7 @@ TEST(ShippedSelfCollision, ClothPileWithoutItPassesThroughItself) {
   World world(s);
   Stepper stepper(world);
   for (int f = s.frames.start + 1; f <= s.frames.end; ++f) stepper.advance_to(s.frames.time_of(f), f);
-  EXPECT_GT(SelfContact(world.system()).intersections(world.state().x), 0);
+  EXPECT_GT(failsafe::SelfContact(world.system()).intersections(world.state().x), 0);
 }
 
 TEST(ShippedSelfCollision, AFoldedSheetOnTheGroundStaysWhereItLands) {

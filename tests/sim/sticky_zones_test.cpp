@@ -7,8 +7,8 @@
 #include <string>
 
 #include "weft/character/skinned_mesh.hpp"
-#include "weft/integrate/strain_limit.hpp"
 #include "weft/obstacle/surface_binding.hpp"
+#include "weft/response/strain_limit.hpp"
 #include "weft/scene/load.hpp"
 #include "weft/scene/mesh_topology.hpp"
 #include "weft/sim/stepper.hpp"
@@ -173,7 +173,7 @@ TEST(StickyZones, StayStableAtAnyStiffness) {
   const Vec3s target = world.sticky_zones().targets(world.obstacles(), 0, s.frames.time_of(s.frames.end));
   for (size_t i = 0; i < target.size(); ++i)
     EXPECT_LT((world.state().x[world.sticky_zones().vertices(0)[i]] - target[i]).norm(), 1e-6);
-  EXPECT_LE(integrate::max_edge_strain(world.system(), world.state().x), s.solver.strain_limit * 1.01);
+  EXPECT_LE(response::max_edge_strain(world.system(), world.state().x), s.solver.strain_limit * 1.01);
 }
 
 // Positions at every frame end.

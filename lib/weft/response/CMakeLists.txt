@@ -1,1 +1,1 @@
-weft_module(response DEPS weft::model weft::obstacle)
+weft_module(response DEPS weft::model weft::obstacle weft::collision PRIVATE_DEPS TBB::tbb)

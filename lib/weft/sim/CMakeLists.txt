@@ -1,1 +1,1 @@
-weft_module(sim DEPS weft::integrate weft::response weft::cache weft::obstacle weft::collide TBB::tbb)
+weft_module(sim DEPS weft::integrate weft::failsafe weft::cache TBB::tbb)

@@ -4,14 +4,14 @@
 #include <cmath>
 #include <limits>
 
-#include "weft/integrate/strain_limit.hpp"
+#include "weft/response/strain_limit.hpp"
 
 namespace weft::sim {
 
 FrameQuality measure_frame(const World& world) {
   FrameQuality q;
   const State& s = world.state();
-  q.max_strain = integrate::max_edge_strain(world.system(), s.x);
+  q.max_strain = response::max_edge_strain(world.system(), s.x);
   if (world.self_contact()) q.self_intersections = world.self_contact()->intersections(s.x);
   if (world.obstacles().empty()) {
     q.min_obstacle_distance = std::numeric_limits<double>::quiet_NaN();

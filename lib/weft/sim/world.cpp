@@ -5,9 +5,9 @@
 
 #include "weft/core/error.hpp"
 #include "weft/integrate/damped_solve.hpp"
-#include "weft/integrate/strain_limit.hpp"
 #include "weft/model/stability.hpp"
 #include "weft/obstacle/build.hpp"
+#include "weft/response/strain_limit.hpp"
 
 namespace weft::sim {
 namespace {
@@ -258,9 +258,9 @@ World::Responded World::respond_and_limit(double t1, double dt, Vec3s& v, bool i
   for (int round = 0; round < kRespondRounds; ++round) {
     respond(t1, dt, round == 0 ? everyone : touched, v);
     touched.assign(n, 0);
-    const integrate::StrainReport strain =
-        integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations,
-                                contact_memory_.normal, touched, v, contact_memory_.push);
+    const response::StrainReport strain =
+        response::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations,
+                               contact_memory_.normal, touched, v, contact_memory_.push);
     if (strain.corrected_edges == 0) {
       out.is_strain_within = true;
       break;
@@ -274,8 +274,8 @@ World::Responded World::respond_and_limit(double t1, double dt, Vec3s& v, bool i
     // cannot be stretched without bound between two moving parts; what is left inside is counted, and the next
     // steps push it out.
     touched.assign(n, 0);
-    integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, {}, touched, v,
-                            contact_memory_.push);
+    response::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, {}, touched, v,
+                           contact_memory_.push);
     response::mark_inside(system_, obstacles_, state_.x, t1, dt, v, contact_memory_);
   }
   out.unresolved = response::unresolved_contacts(contact_memory_);
@@ -316,9 +316,9 @@ std::string World::respond_to_self(double t1, double dt, bool is_strain_within, 
       moved.assign(n, 0);
       for (int i = 0; i < n; ++i) moved[i] = v[i] != (*within)[i];
     }
-    const integrate::StrainReport strain =
-        integrate::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, pressed,
-                                touched, v, contact_memory_.push, within ? &moved : nullptr);
+    const response::StrainReport strain =
+        response::limit_strain(system_, state_.x, dt, solver_.strain_limit, solver_.strain_iterations, pressed, touched,
+                               v, contact_memory_.push, within ? &moved : nullptr);
     limited = v;
     within = strain.is_within ? &limited : nullptr;
     dirty.assign(n, 0);
@@ -356,7 +356,7 @@ StepReport World::judge(const integrate::SolveReport& first, const integrate::So
                         bool is_strict, const std::string& self_contact_failure) const {
   StepReport report;
   report.cg_iterations = first.iterations + second.iterations;
-  report.max_strain = integrate::max_edge_strain(system_, state_.x);
+  report.max_strain = response::max_edge_strain(system_, state_.x);
   report.unresolved_contacts = unresolved;
   report.is_strain_exceeded = report.max_strain > solver_.strain_limit * 1.01;
   if (!self_contact_failure.empty()) {

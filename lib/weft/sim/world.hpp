@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "weft/failsafe/self_contact.hpp"
 #include "weft/integrate/damped_solve.hpp"
 #include "weft/model/cloth_system.hpp"
 #include "weft/model/forces.hpp"
@@ -14,7 +15,6 @@
 #include "weft/response/obstacle_contact.hpp"
 #include "weft/response/sticky_zones.hpp"
 #include "weft/scene/scene.hpp"
-#include "weft/sim/self_contact.hpp"
 
 namespace weft::sim {
 
@@ -65,7 +65,7 @@ class World {
   PairList pair_list() const { return self_contact_ ? self_contact_->pair_list() : PairList(); }
   const model::ClothSystem& system() const { return system_; }
   /// Cloth-cloth contact, when the scene asks for it.
-  const std::optional<SelfContact>& self_contact() const { return self_contact_; }
+  const std::optional<failsafe::SelfContact>& self_contact() const { return self_contact_; }
   const obstacle::Obstacles& obstacles() const { return obstacles_; }
   /// The scene's sticky zones (none when it has none).
   const response::StickyZones& sticky_zones() const { return sticky_; }
@@ -114,7 +114,7 @@ class World {
   response::ContactMemory contact_memory_;      // per step, kept to avoid reallocation
   std::vector<PinTrack> pins_;
   response::StickyZones sticky_;
-  std::optional<SelfContact> self_contact_;  ///< only with solver.self_collision
+  std::optional<failsafe::SelfContact> self_contact_;  ///< only with solver.self_collision
   scene::Solver solver_;
   Vec3 gravity_;
   State state_;

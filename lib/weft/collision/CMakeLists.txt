@@ -1,0 +1,1 @@
+weft_module(collision DEPS weft::proximity PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -1,0 +1,1 @@
+weft_module(failsafe DEPS weft::response PRIVATE_DEPS TBB::tbb)

@@ -1,0 +1,1 @@
+weft_module(proximity DEPS weft::core PRIVATE_DEPS TBB::tbb)
