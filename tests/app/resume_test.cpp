@@ -18,6 +18,7 @@
 #include "cli_util.hpp"
 #include "weft/cache/checkpoint.hpp"
 #include "weft/cache/hdf5_reader.hpp"
+#include "weft/sim/stage_state.hpp"
 
 extern char** environ;
 
@@ -106,9 +107,10 @@ TEST(Resume, TwoFrameChunksEqualOneRun) {
   // The checkpoint keeps the cloth-cloth pair list: a room per vertex of the 16 x 16 sheet, and the pairs of the
   // drape on the ball (a flat sheet has none: its neighbours' rooms stay apart).
   const weft::cache::Checkpoint c = weft::cache::read_checkpoint((out / "checkpoint.bin").string());
-  EXPECT_EQ(c.pairs.room_centers.size(), 256u);
-  EXPECT_EQ(c.pairs.room_radii.size(), 256u);
-  EXPECT_GT(c.pairs.vertex_face.size() + c.pairs.edge_edge.size(), 100u);
+  const weft::proximity::PairList pairs = weft::sim::read_stage_state(c.stages, "the checkpoint's stages").pairs;
+  EXPECT_EQ(pairs.room_centers.size(), 256u);
+  EXPECT_EQ(pairs.room_radii.size(), 256u);
+  EXPECT_GT(pairs.vertex_face.size() + pairs.edge_edge.size(), 100u);
   // A chunk that starts past the checkpoint says which frames to run first.
   const fs::path gap = dir / "gap";
   ASSERT_EQ(run_weft("run " + scene.string() + " -o " + gap.string() + " --frames 1:4 --quiet").exit_code, 0);

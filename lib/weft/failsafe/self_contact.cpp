@@ -24,6 +24,69 @@ SelfContact::SelfContact(const model::ClothSystem& system)
   for (const model::TriangleRest& t : system.tri_rest) stiffness_ = std::max(stiffness_, t.k_stretch);
 }
 
+std::string SelfContact::respond(const Vec3s& x, double t1, double dt, bool is_strain_within,
+                                 response::ContactRounds& contact, Vec3s& v) {
+  const int n = system_.vertex_count;
+  const Vec3s start = v;
+  repel(x, dt, contact.normal(), v);
+  // Collision impulses move a few vertices against their neighbours, and may push one near an obstacle into it,
+  // so collision resolution alternates with strain limiting and then obstacle contact, as obstacle contact alone
+  // alternates with strain limiting (ContactRounds::respond_and_limit). Strain limiting leaves alone the direction a
+  // vertex was pushed along, by an obstacle or by the other layer. A round ends with non-penetration, as
+  // respond_and_limit's do; collisions get the last word, and a strain they leave over the limit rejects the step.
+  Vec3s pressed = contact.normal();
+  if (pressed.empty()) pressed.assign(n, Vec3::Zero());
+  std::string why;
+  std::vector<char> dirty, touched;  // what the last round's strain limiting and obstacle contact moved
+  const auto collide = [&](const std::vector<char>* only) {
+    if (resolve(x, dt, contact.normal(), v, pressed, why, only)) return true;
+    if (why.empty()) why = "cloth-cloth collisions left";
+    return false;
+  };
+  Vec3s later, limited;  // the velocities at a later round's start, and after its strain limiting
+  // Velocities at which every edge was within the strain limit, if known: strain limiting then needs to look only
+  // at the edges of vertices whose velocity changed since.
+  const Vec3s* within = is_strain_within ? &start : nullptr;
+  std::vector<char> moved;
+  for (int round = 0; round < kRounds; ++round) {
+    if (round > 0) later = v;
+    const Vec3s& before = round == 0 ? start : later;
+    if (!collide(round == 0 ? nullptr : &dirty)) return why;
+    if (v == before) return {};  // no cloth-cloth contact, or none that the last round made
+    if (round + 1 == kRounds) break;
+    touched.assign(n, 0);
+    if (within) {
+      moved.assign(n, 0);
+      for (int i = 0; i < n; ++i) moved[i] = v[i] != (*within)[i];
+    }
+    const response::StrainReport strain = contact.limit_strain(x, dt, pressed, touched, v, within ? &moved : nullptr);
+    limited = v;
+    within = strain.is_within ? &limited : nullptr;
+    dirty.assign(n, 0);
+    for (int i = 0; i < n; ++i) dirty[i] = touched[i] || v[i] != before[i];
+    contact.respond(x, t1, dt, dirty, v);
+    bool any = false;
+    for (int i = 0; i < n; ++i) {
+      if (v[i] != limited[i] && pressed[i] == Vec3::Zero() && !contact.normal().empty())
+        pressed[i] = contact.normal()[i];
+      any = (dirty[i] = touched[i] || v[i] != limited[i]) || any;
+    }
+    if (!any) return {};
+  }
+  // The cap: the last collisions may have pushed a vertex into an obstacle. Obstacle contact once more for the
+  // vertices they moved, then the cloth-cloth pairs of those it moved, which are now held (pushed out of the
+  // obstacle only).
+  if (!contact.has_obstacles()) return {};
+  moved.assign(n, 0);
+  for (int i = 0; i < n; ++i) moved[i] = v[i] != start[i];
+  const Vec3s before = v;
+  contact.respond(x, t1, dt, moved, v);
+  bool any = false;
+  for (int i = 0; i < n; ++i) any = (moved[i] = v[i] != before[i]) || any;
+  if (any && !collide(&moved)) return why;
+  return {};
+}
+
 void SelfContact::repel(const Vec3s& x, double dt, const Vec3s& held, Vec3s& v) {
   const int n = system_.vertex_count;
   Vec3s x1(n);

@@ -8,6 +8,7 @@
 #include "weft/failsafe/intersection_audit.hpp"
 #include "weft/model/cloth_system.hpp"
 #include "weft/proximity/pair_cache.hpp"
+#include "weft/response/contact_rounds.hpp"
 
 namespace weft::failsafe {
 
@@ -16,6 +17,13 @@ class SelfContact {
   /// All cloths of `system` together (cloth-cloth contact counts as self-contact). The repulsion thickness is the
   /// largest cloth thickness, its spring the largest stretch stiffness, its friction the mean of the cloths'.
   explicit SelfContact(const model::ClothSystem& system);
+
+  /// Cloth-cloth contact of the step on the mid-step velocities v (m/s) from positions x (m), after obstacle contact
+  /// and strain limiting (`contact`, which this alternates with): repulsions, then collisions until none is left.
+  /// The failure's reason, empty when resolved. `is_strain_within`: every edge was within the strain limit at v
+  /// (response::Responded).
+  std::string respond(const Vec3s& x, double t1, double dt, bool is_strain_within, response::ContactRounds& contact,
+                      Vec3s& v);
 
   /// Proximity repulsions (Bridson et al. 2002, Sec. 7.2) on the mid-step velocities v for the pairs closer than
   /// the thickness at x. Vertices with a nonzero `held` normal (in contact with an obstacle this step, #V or
@@ -34,9 +42,13 @@ class SelfContact {
   /// Intersecting triangle pairs at x (the exact audit), for the frame's quality check.
   int intersections(const Vec3s& x) const;
   /// The pair list and its rooms, for a checkpoint (PairCache::state), and back.
-  PairList pair_list() const { return cache_.state(); }
-  void restore_pair_list(const PairList& pairs) { cache_.restore(pairs); }
+  proximity::PairList pair_list() const { return cache_.state(); }
+  void restore_pair_list(const proximity::PairList& pairs) { cache_.restore(pairs); }
 
+  /// Cloth-cloth collisions, strain limiting and obstacle contact alternate at most this often in respond(). A
+  /// pinch's excess strain about halves per round: with 6 rounds and obstacle contact only after them, 29 of the
+  /// drape's steps were rejected; now 1.
+  static constexpr int kRounds = 10;
   /// Rounds of detection and merging before a step is given up (Bridson et al. iterate until none is left).
   static constexpr int kZoneRounds = 20;
   /// Rounds of one impulse per colliding pair before the zones take over (Bridson et al. use a few).

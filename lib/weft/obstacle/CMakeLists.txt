@@ -1,1 +1,1 @@
-weft_module(obstacle DEPS weft::core weft::scene PRIVATE_DEPS OpenVDB::openvdb)
+weft_module(obstacle DEPS weft::core weft::scene weft::model PRIVATE_DEPS OpenVDB::openvdb)

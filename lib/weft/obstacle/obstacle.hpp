@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "weft/core/binding.hpp"
 #include "weft/core/types.hpp"
+#include "weft/obstacle/binding.hpp"
 
 namespace weft::obstacle {
 
@@ -25,8 +25,6 @@ struct FieldStats {
   std::int64_t voxels = 0;     ///< active voxels held now
   bool has_field = false;      ///< false for analytic shapes: nothing to report
 };
-
-using weft::Binding;  // core/binding.hpp
 
 class Obstacle {
  public:

@@ -47,6 +47,24 @@ bool stays_in(const Vec3& center, double radius, const Vec3& a, const Vec3& b, d
 
 PairCache::PairCache(Tris triangles, const Vec3s& x, double margin) : bvh_(std::move(triangles), x), margin_(margin) {}
 
+void write_pair_list(const PairList& pairs, ByteWriter& out) {
+  out.put_vectors(pairs.room_centers);
+  out.put<std::uint64_t>(pairs.room_radii.size());
+  for (double r : pairs.room_radii) out.put(r);
+  out.put_pairs(pairs.vertex_face);
+  out.put_pairs(pairs.edge_edge);
+}
+
+PairList read_pair_list(ByteReader& in) {
+  PairList pairs;
+  pairs.room_centers = in.get_vectors();
+  pairs.room_radii.resize(in.count(sizeof(double)));
+  for (double& r : pairs.room_radii) r = in.get<double>();
+  pairs.vertex_face = in.get_pairs();
+  pairs.edge_edge = in.get_pairs();
+  return pairs;
+}
+
 PairList PairCache::state() const {
   PairList s;
   for (const Room& r : room_) {

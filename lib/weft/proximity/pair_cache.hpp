@@ -17,11 +17,26 @@
 #include <functional>
 #include <vector>
 
-#include "weft/core/pair_list.hpp"
+#include "weft/core/byte_stream.hpp"
 #include "weft/core/types.hpp"
 #include "weft/proximity/mesh_bvh.hpp"
 
 namespace weft::proximity {
+
+/// The pair list and its rooms as a checkpoint keeps them: which candidate pairs a step looks at depends on the
+/// rooms the list was searched with, so a resumed run needs them to take the same steps.
+struct PairList {
+  Vec3s room_centers;                            ///< #V (or none before the first step), m, relative to the mean motion
+  std::vector<double> room_radii;                ///< #V, m
+  std::vector<std::pair<int, int>> vertex_face;  ///< (vertex, triangle), sorted
+  std::vector<std::pair<int, int>> edge_edge;    ///< (edge, edge), sorted
+};
+
+/// Writes a pair list for a checkpoint: room centres (vector list), uint64 count and count float64 room radii, then
+/// the vertex-face and the edge-edge pairs (pair lists).
+void write_pair_list(const PairList& pairs, ByteWriter& out);
+/// Reads what write_pair_list wrote.
+PairList read_pair_list(ByteReader& in);
 
 /// Whether a pair of four vertices (vertex + triangle, or edge + edge) is left out of a test.
 using SkipPair = std::function<bool(const std::array<int, 4>&)>;

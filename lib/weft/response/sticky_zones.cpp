@@ -119,6 +119,37 @@ int StickyZones::held(double t) const {
   return n;
 }
 
+void write_attachments(const std::vector<Attachments>& zones, ByteWriter& out) {
+  out.put<std::uint64_t>(zones.size());
+  for (const Attachments& z : zones) {
+    out.put<std::uint8_t>(z.is_bound);
+    out.put<std::uint64_t>(z.is_broken.size());
+    for (char broken : z.is_broken) out.put<std::uint8_t>(broken);
+    out.put<std::uint64_t>(z.bindings.size());
+    for (const obstacle::Binding& b : z.bindings) {
+      out.put<std::int32_t>(b.triangle);
+      for (int k = 0; k < 3; ++k) out.put(b.barycentric[k]);
+      for (int k = 0; k < 3; ++k) out.put(b.local[k]);
+    }
+  }
+}
+
+std::vector<Attachments> read_attachments(ByteReader& in) {
+  std::vector<Attachments> zones(in.count(1));
+  for (Attachments& z : zones) {
+    z.is_bound = in.get<std::uint8_t>() != 0;
+    z.is_broken.resize(in.count(1));
+    for (char& broken : z.is_broken) broken = static_cast<char>(in.get<std::uint8_t>());
+    z.bindings.resize(in.count(4 + 6 * sizeof(double)));
+    for (obstacle::Binding& b : z.bindings) {
+      b.triangle = in.get<std::int32_t>();
+      for (int k = 0; k < 3; ++k) b.barycentric[k] = in.get<double>();
+      for (int k = 0; k < 3; ++k) b.local[k] = in.get<double>();
+    }
+  }
+  return zones;
+}
+
 std::vector<Attachments> StickyZones::state() const {
   std::vector<Attachments> out;
   for (const Zone& z : zones_) out.push_back({z.is_bound, z.bindings, z.is_broken});

@@ -9,11 +9,26 @@
 // act after it and have the last word.
 #include <vector>
 
+#include "weft/core/byte_stream.hpp"
 #include "weft/model/cloth_system.hpp"
 #include "weft/obstacle/obstacle.hpp"
 #include "weft/scene/scene.hpp"
 
 namespace weft::response {
+
+/// A sticky zone's state from step to step: whether it is bound, its points' bindings, which points let go.
+struct Attachments {
+  bool is_bound = false;
+  std::vector<obstacle::Binding> bindings;  ///< per point once bound, else empty
+  std::vector<char> is_broken;              ///< per point
+};
+
+/// Writes the zones' state for a checkpoint: uint64 zone count, then per zone uint8 is_bound, uint64 point count,
+/// per point uint8 broken, uint64 binding count (0 or the point count), per binding int32 triangle, 3 float64
+/// barycentric, 3 float64 local.
+void write_attachments(const std::vector<Attachments>& zones, ByteWriter& out);
+/// Reads what write_attachments wrote.
+std::vector<Attachments> read_attachments(ByteReader& in);
 
 class StickyZones {
  public:

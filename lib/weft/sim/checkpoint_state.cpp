@@ -13,13 +13,12 @@ cache::Checkpoint take_checkpoint(const World& world, const Stepper& stepper, in
   c.x = world.state().x;
   c.v = world.state().v;
   c.warm_start = world.warm_start();
-  c.zones = world.sticky_zones().state();
-  c.pairs = world.pair_list();
+  c.stages = write_stage_state(world.stage_state());
   return c;
 }
 
 void restore_checkpoint(const cache::Checkpoint& c, World& world, Stepper& stepper) {
-  world.restore({c.x, c.v, c.time}, c.warm_start, c.zones, c.pairs);
+  world.restore({c.x, c.v, c.time}, c.warm_start, read_stage_state(c.stages, "the checkpoint's stage state"));
   stepper.set_dt(c.dt);
 }
 

@@ -11,10 +11,11 @@
 #include "weft/model/cloth_system.hpp"
 #include "weft/model/forces.hpp"
 #include "weft/obstacle/obstacle.hpp"
-#include "weft/obstacle/rigid_motion.hpp"
-#include "weft/response/obstacle_contact.hpp"
+#include "weft/obstacle/pins.hpp"
+#include "weft/response/contact_rounds.hpp"
 #include "weft/response/sticky_zones.hpp"
 #include "weft/scene/scene.hpp"
+#include "weft/sim/stage_state.hpp"
 
 namespace weft::sim {
 
@@ -35,18 +36,13 @@ struct StepReport {
   int unresolved_contacts = 0;      ///< vertices left inside an obstacle (accepted only by step(t1, false))
 };
 
-/// A pin group: vertices held at the rigid motion of their rest positions, or riding on an obstacle.
-struct PinTrack {
-  std::vector<int> vertices;  ///< global vertex indices
-  obstacle::RigidMotion motion;
-  int obstacle = -1;                        ///< >= 0: carried by this obstacle instead of `motion`
-  std::vector<obstacle::Binding> bindings;  ///< per vertex, to that obstacle at time 0
-};
-
 class World {
  public:
   /// Builds the world from a resolved scene. Throws InputError for what the scene cannot run.
   explicit World(const scene::Scene& scene);
+  // Its stages keep references to the cloth system and the obstacles it owns.
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
 
   /// Advances the state from t to t1 (s) in one step; on failure restores the state and says why. With
   /// `is_strict` false, strain over the limit and vertices left inside an obstacle are reported instead of
@@ -56,13 +52,12 @@ class World {
   const State& state() const { return state_; }
   /// The damping solve's first guess for the next step (part of the state a checkpoint keeps), m/s.
   const Vec3s& warm_start() const { return warm_start_; }
-  /// Puts the world in a checkpointed state: positions, velocities and time, the solve's first guess, the sticky
-  /// zones, the cloth-cloth pair list (empty without self-collision). InputError when the sizes do not fit this
-  /// world.
-  void restore(const State& state, const Vec3s& warm_start, const std::vector<Attachments>& zones,
-               const PairList& pairs);
-  /// The cloth-cloth pair list a checkpoint keeps (empty without self-collision).
-  PairList pair_list() const { return self_contact_ ? self_contact_->pair_list() : PairList(); }
+  /// The stages' own state a checkpoint keeps: the sticky zones, the cloth-cloth pair list (empty without
+  /// self-collision).
+  StageState stage_state() const;
+  /// Puts the world in a checkpointed state: positions, velocities and time, the solve's first guess, and the
+  /// stages' state. InputError when they do not fit this world.
+  void restore(const State& state, const Vec3s& warm_start, const StageState& stages);
   const model::ClothSystem& system() const { return system_; }
   /// Cloth-cloth contact, when the scene asks for it.
   const std::optional<failsafe::SelfContact>& self_contact() const { return self_contact_; }
@@ -86,34 +81,23 @@ class World {
   double obstacle_speed(double t0, double t1) const;
 
  private:
-  void pin_velocities(double t0, double t1, Vec3s& v_half, Vec3s& v_end) const;
-  response::ContactReport respond(double t1, double dt, const std::vector<char>& only, Vec3s& v);
   Vec3s explicit_forces(const Vec3s& v);  // elastic at state_.x plus bending damping at v
-  // The stages of step(), in order.
+  // The integration stage's solves: the first half step (or the whole backward Euler step), the second half step.
+  integrate::SolveReport predict(double dt, const Vec3s& pinned, Vec3s& v_half);
+  integrate::SolveReport correct(double dt, const Vec3s& v_half, const Vec3s& pinned);
   integrate::SolveReport half_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out);
   integrate::SolveReport implicit_step(double dt, const Vec3s& v_in, const Vec3s& pinned, Vec3s& v_out);
-  /// What obstacle contact and strain limiting left: the vertices still inside, and whether every edge ends within
-  /// the strain limit (known only when the last sweep corrected nothing).
-  struct Responded {
-    int unresolved = 0;
-    bool is_strain_within = false;
-  };
-  Responded respond_and_limit(double t1, double dt, Vec3s& v, bool is_strict);
-  void advance(double t1, double dt, Vec3s& v);
-  /// Cloth-cloth contact on the mid-step velocities; the failure's reason, empty when resolved.
-  /// `is_strain_within`: every edge was within the strain limit at v (Responded).
-  std::string respond_to_self(double t1, double dt, bool is_strain_within, Vec3s& v);
+  void advance(double t1, double dt, Vec3s& v);  // and takes the position-only push out of v
   StepReport judge(const integrate::SolveReport& first, const integrate::SolveReport& second, int unresolved,
                    bool is_strict, const std::string& self_contact_failure) const;
 
   model::ClothSystem system_;
   model::InternalForces forces_;
   obstacle::Obstacles obstacles_;
-  std::vector<response::ContactSettings> contact_;
   std::vector<std::string> obstacle_pointers_;  ///< JSON pointers, for errors in prepare()
-  response::ContactMemory contact_memory_;      // per step, kept to avoid reallocation
-  std::vector<PinTrack> pins_;
   response::StickyZones sticky_;
+  response::ContactRounds contact_;  ///< obstacle contact and strain limiting
+  obstacle::Pins pins_;
   std::optional<failsafe::SelfContact> self_contact_;  ///< only with solver.self_collision
   scene::Solver solver_;
   Vec3 gravity_;
@@ -123,7 +107,6 @@ class World {
   Vec3s f_elastic_;   ///< elastic forces at state_.x (the damping operator is linearised there too)
   double stable_dt_ = 0.0;
   double max_step_displacement_ = 0.0;
-  double widest_band_ = 0.0;  ///< m, the largest contact tau of any obstacle and cloth
 };
 
 }  // namespace weft::sim

@@ -1,11 +1,8 @@
 #pragma once
-// Points bound to a body or to the world: plain data shared by obstacles (which bind and move them), sticky zones
-// (which pull cloth to them) and checkpoints (which keep them).
-#include <vector>
-
+// Points bound to a body or to the world: obstacles bind and move them, pins and sticky zones ride on them.
 #include "weft/core/types.hpp"
 
-namespace weft {
+namespace weft::obstacle {
 
 /// Where a point rides on a body (pins on obstacles, sticky zones). A rigid body carries the point's own local
 /// coordinates; a deforming mesh carries the closest point of the nearest triangle (barycentric coordinates) and
@@ -16,11 +13,4 @@ struct Binding {
   Vec3 local = Vec3::Zero();        ///< rigid: body coordinates (m); mesh: offset along (edge, in-plane, normal), m
 };
 
-/// A sticky zone's state from step to step: whether it is bound, its points' bindings, which points let go.
-struct Attachments {
-  bool is_bound = false;
-  std::vector<Binding> bindings;  ///< per point once bound, else empty
-  std::vector<char> is_broken;    ///< per point
-};
-
-}  // namespace weft
+}  // namespace weft::obstacle
