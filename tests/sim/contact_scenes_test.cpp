@@ -107,7 +107,7 @@ FoldRun press_two_layers(bool is_forecasting) {
   const model::ClothRange& t = world.system().cloths[1];
   for (int n = 1; n <= kImpactStep + kSettleSteps; ++n) {
     const StepReport r = world.step(n * kFoldDt);
-    EXPECT_TRUE(r.is_accepted) << "step " << n << ": " << r.failed_stage << ": " << r.detail;
+    EXPECT_TRUE(r.is_accepted) << "step " << n << ": " << stage_name(r.failed_stage) << ": " << r.detail;
     if (!r.is_accepted) break;
     run.bottom.push_back(cloth_mean(world, 0, 1));
     run.top.push_back(cloth_mean(world, 1, 1));
@@ -251,7 +251,7 @@ class SingleStepper {
         return true;
       }
       ++rejections_;
-      last_failure_ = r.failed_stage + ": " + r.detail;
+      last_failure_ = std::string(stage_name(r.failed_stage)) + ": " + r.detail;
       dt_ = 0.5 * dt;
       if (dt_ < world_.solver().dt_min) return false;
     }

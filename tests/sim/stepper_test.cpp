@@ -38,5 +38,37 @@ TEST(Stepper, StrainThatHalvingDoesNotCureGoesNonStrictEvenBetweenAcceptedSteps)
   EXPECT_GT(non_strict, 0);
 }
 
+TEST(Stepper, AStepRejectedForStrainSaysSoByItsStage) {
+  // The sheet of the test above, stepped strictly at the stable dt: once the corners have pulled it past what the
+  // strain limit allows, a step is rejected by the strain limit, the stage the stepper retries non-strictly.
+  const scene::Scene s = scene::load_scene_text(R"({
+    "frames": {"end": 24, "fps": 24},
+    "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [1, 1], "resolution": [8, 8]}},
+                "transform": {"translate": [0, 1, 0]}, "material": {"preset": "cotton"},
+                "pins": [{"vertices": [0], "motion": [{"time": 0}, {"time": 1, "translate": [-0.25, 0, -0.25]}]},
+                         {"vertices": [7], "motion": [{"time": 0}, {"time": 1, "translate": [0.25, 0, -0.25]}]},
+                         {"vertices": [56], "motion": [{"time": 0}, {"time": 1, "translate": [-0.25, 0, 0.25]}]},
+                         {"vertices": [63], "motion": [{"time": 0}, {"time": 1, "translate": [0.25, 0, 0.25]}]}]}]})",
+                                                "stretched.json", ".");
+  World world(s);
+  const double dt = world.stable_dt();
+  StepReport r;
+  while (world.state().t < 1.0) {
+    r = world.step(world.state().t + dt);
+    if (!r.is_accepted) break;
+  }
+  ASSERT_FALSE(r.is_accepted) << "the sheet was never stretched past the limit";
+  EXPECT_EQ(r.failed_stage, FailedStage::kStrainLimit) << stage_name(r.failed_stage) << ": " << r.detail;
+}
+
+TEST(Stepper, FailedStagesHaveTheirNamesOfMessages) {
+  EXPECT_STREQ(stage_name(FailedStage::kNone), "");
+  EXPECT_STREQ(stage_name(FailedStage::kSelfCollision), "self collision");
+  EXPECT_STREQ(stage_name(FailedStage::kObstacleContact), "obstacle contact");
+  EXPECT_STREQ(stage_name(FailedStage::kNan), "nan");
+  EXPECT_STREQ(stage_name(FailedStage::kIntegrate), "integrate");
+  EXPECT_STREQ(stage_name(FailedStage::kStrainLimit), "strain limit");
+}
+
 }  // namespace
 }  // namespace weft::sim

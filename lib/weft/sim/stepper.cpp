@@ -55,7 +55,8 @@ AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<boo
     report.cg_iterations += step.cg_iterations;
     if (!step.is_accepted) {
       ++report.rejections;
-      const bool is_held = step.failed_stage == "strain limit" || step.failed_stage == "obstacle contact";
+      const bool is_held =
+          step.failed_stage == FailedStage::kStrainLimit || step.failed_stage == FailedStage::kObstacleContact;
       if (is_held && !(dt_before_held > 0.0)) dt_before_held = t1 - t;
       dt_ = 0.5 * (t1 - t);
       // The kRetries-th failure: at dt_before_held / 2^(kRetries - 1), or below (1e-9 absorbs the round-off of t1 - t).
@@ -68,7 +69,7 @@ AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<boo
         std::ostringstream m;
         m << "step rejected at dt " << (t1 - t) << " s and halving would go below solver.dt_min " << dt_min
           << " s: " << step.detail;
-        throw SimulationError(m.str(), frame, t, step.failed_stage);
+        throw SimulationError(m.str(), frame, t, stage_name(step.failed_stage));
       }
       continue;
     }

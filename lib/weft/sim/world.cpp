@@ -21,6 +21,24 @@ bool is_finite(const Vec3s& a) {
 
 }  // namespace
 
+const char* stage_name(FailedStage stage) {
+  switch (stage) {
+    case FailedStage::kNone:
+      return "";
+    case FailedStage::kSelfCollision:
+      return "self collision";
+    case FailedStage::kObstacleContact:
+      return "obstacle contact";
+    case FailedStage::kNan:
+      return "nan";
+    case FailedStage::kIntegrate:
+      return "integrate";
+    case FailedStage::kStrainLimit:
+      return "strain limit";
+  }
+  return "";  // not reached: -Wswitch makes every value listed above
+}
+
 World::World(const scene::Scene& scene)
     : system_(model::build_cloth_system(scene.cloths)),
       forces_(system_, scene.solver.integrator == scene::Integrator::kBackwardEuler),
@@ -209,25 +227,25 @@ StepReport World::judge(const integrate::SolveReport& first, const integrate::So
   report.unresolved_contacts = unresolved;
   report.is_strain_exceeded = report.max_strain > solver_.strain_limit * 1.01;
   if (!self_contact_failure.empty()) {
-    report.failed_stage = "self collision";
+    report.failed_stage = FailedStage::kSelfCollision;
     report.detail = self_contact_failure;
   } else if (unresolved > 0 && is_strict) {
-    report.failed_stage = "obstacle contact";
+    report.failed_stage = FailedStage::kObstacleContact;
     report.detail = std::to_string(unresolved) + " vertices still inside an obstacle";
   } else if (!(is_finite(state_.x) && is_finite(state_.v))) {
-    report.failed_stage = "nan";
+    report.failed_stage = FailedStage::kNan;
     report.detail = "non-finite positions or velocities";
   } else if (!(first.is_converged && second.is_converged)) {
-    report.failed_stage = "integrate";
+    report.failed_stage = FailedStage::kIntegrate;
     report.detail = "damping solve did not converge (relative residual " +
                     std::to_string(std::max(first.relative_residual, second.relative_residual)) + ")";
   } else if (report.is_strain_exceeded && is_strict) {
     // 1% of the limit absorbs the last contact pass's small moves along the normal.
-    report.failed_stage = "strain limit";
+    report.failed_stage = FailedStage::kStrainLimit;
     report.detail =
         "max strain " + std::to_string(report.max_strain) + " over the limit " + std::to_string(solver_.strain_limit);
   }
-  report.is_accepted = report.failed_stage.empty();
+  report.is_accepted = report.failed_stage == FailedStage::kNone;
   return report;
 }
 

@@ -25,10 +25,23 @@ struct State {
   double t = 0.0;  ///< s since frame start
 };
 
+/// The stage that rejected a step.
+enum class FailedStage {
+  kNone,             ///< the step stands
+  kSelfCollision,    ///< cloth-cloth collisions left after the impact zones' rounds
+  kObstacleContact,  ///< vertices still inside an obstacle
+  kNan,              ///< non-finite positions or velocities
+  kIntegrate,        ///< the damping solve did not converge
+  kStrainLimit,      ///< strain over the limit
+};
+/// The stage's name in messages (SimulationError::stage): "self collision", "obstacle contact", "nan", "integrate",
+/// "strain limit"; "" for kNone.
+const char* stage_name(FailedStage stage);
+
 /// What one step did, or why it was rejected (the state is then the start-of-step state again).
 struct StepReport {
   bool is_accepted = false;
-  std::string failed_stage;  ///< "integrate", "strain limit", "obstacle contact" or "nan"
+  FailedStage failed_stage = FailedStage::kNone;
   std::string detail;
   int cg_iterations = 0;
   double max_strain = 0.0;
