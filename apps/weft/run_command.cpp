@@ -2,24 +2,19 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "commands.hpp"
 #include "errors.hpp"
 #include "parse_frame_range.hpp"
-#include "weft/cache/checkpoint.hpp"
 #include "weft/scene/load.hpp"
-#include "weft/scene/resolved_json.hpp"
 #include "weft/sim/run.hpp"
+#include "weft/sim/run_identity.hpp"
 
 namespace weft::app {
 namespace {
@@ -37,32 +32,6 @@ std::pair<int, int> parse_frames(const std::string& text, const scene::Frames& f
 std::atomic<bool> g_stop{false};
 
 extern "C" void on_stop_signal(int) { g_stop.store(true); }
-
-std::string file_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw IoError("cannot read '" + path + "' to hash it: " + std::strerror(errno));
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// What the cache records of the run, and the hash that ties a checkpoint to the scene and its assets.
-void describe_run(const scene::Scene& scene, const RunArgs& args, sim::RunOptions& options) {
-  cache::CacheMetadata& m = options.meta;
-  m.scene = scene.text;
-  m.resolved_scene = scene::resolved_json(scene).dump(2);
-  m.weft_version = WEFT_VERSION;
-  m.build = WEFT_BUILD;
-  m.command_line = args.command_line;
-  std::uint64_t hash = cache::fnv1a(scene.text);
-  for (const std::string& asset : scene.assets) {
-    const std::uint64_t h = cache::fnv1a(file_bytes(asset));
-    m.asset_paths.push_back(asset);
-    m.asset_hashes.push_back("fnv1a64:" + cache::hex_hash(h));
-    hash = cache::fnv1a(asset + cache::hex_hash(h), hash);
-  }
-  options.scene_hash = cache::hex_hash(hash);
-}
 
 std::string format_distance(double d) {
   if (std::isnan(d)) return "none";
@@ -88,7 +57,7 @@ int run_command(const RunArgs& args) {
       std::tie(options.first_frame, options.last_frame) = parse_frames(args.frames, scene.frames);
     options.is_resume = args.is_resume;
     options.checkpoint_every = args.checkpoint_every;
-    describe_run(scene, args, options);
+    sim::describe_run(scene, args.command_line, options);
     // Crash tests: WEFT_TEST_KILL=<point>:<frame> makes the process kill itself with SIGKILL there (sim/run.hpp).
     if (const char* kill_at = std::getenv("WEFT_TEST_KILL")) {
       const std::string spec = kill_at;
