@@ -12,24 +12,10 @@
 
 #include "weft/cache/ensure_directory.hpp"
 #include "weft/core/error.hpp"
+#include "weft/core/host.hpp"
 
 namespace weft::cache {
 namespace {
-
-std::string host_name() {
-  char buf[256] = {};
-  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
-  return buf;
-}
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 // The file's content (a lock file is a line of JSON; more than 4 KiB is not one of ours, and is cut).
 std::string content_of(int fd) {

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "weft/core/host.hpp"
+
 namespace weft::farm {
 
 /// What a finished command printed and returned.
@@ -32,9 +34,6 @@ int exit_code_of(int status);
 
 /// Whether a process `pid` exists on this machine.
 bool is_pid_alive(long pid);
-
-/// This machine's host name.
-std::string host_name();
 
 /// `text` quoted for a POSIX shell.
 std::string shell_quote(const std::string& text);

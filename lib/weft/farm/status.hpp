@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "weft/core/host.hpp"
 #include "weft/farm/job.hpp"
 
 namespace weft::farm {
@@ -58,8 +59,5 @@ TaskStatus reported_status(const TaskStatus& recorded, const std::string& job_id
 
 /// The last `lines` lines of a text file (empty when it cannot be read).
 std::string tail_of_file(const std::string& path, int lines);
-
-/// Now, UTC, ISO 8601 ("2024-05-01T12:00:00Z").
-std::string utc_now();
 
 }  // namespace weft::farm
