@@ -1,15 +1,21 @@
 #pragma once
 // Running the weft binary from tests, with a fresh folder per test.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "../support/files_and_tolerances.hpp"
+
+extern char** environ;
 
 namespace weft::app::test {
 
@@ -40,6 +46,23 @@ inline Result run_weft(const std::string& args) { return run_shell(std::string(W
 /// 124 or 137: the time ran out; 128 + N: weft died of signal N.
 inline Result run_weft_within(int seconds, const std::string& args) {
   return run_shell("timeout --kill-after=10 " + std::to_string(seconds) + " " + WEFT_BINARY + " " + args);
+}
+
+/// Starts the weft binary with `args` in the background, stderr to the file `log`, stdout to /dev/null; its pid,
+/// or -1 when it cannot be started.
+inline pid_t spawn_weft(std::vector<std::string> args, const std::string& log) {
+  args.insert(args.begin(), WEFT_BINARY);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int error = posix_spawn(&pid, WEFT_BINARY, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return error == 0 ? pid : -1;
 }
 
 // A fresh folder for the running test (suite and name: two suites may hold a test of the same name).

@@ -5,7 +5,6 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,8 +17,6 @@
 
 #include "cli_util.hpp"
 #include "weft/cache/hdf5_reader.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -169,18 +166,9 @@ TEST(OutputLock, ASecondRunIntoTheFolderOfARunningOneIsRefused) {
   const fs::path dir = temp_dir();
   const fs::path scene = write(dir / "s.json", drape(5000, R"({"hdf5": true})")), out = dir / "out";
   const fs::path other = write(dir / "other.json", drape(3, R"({"hdf5": true})"));
-  const std::string binary = WEFT_BINARY, log = (dir / "first.log").string();
-  std::vector<std::string> args = {binary, "run", scene.string(), "-o", out.string(), "--quiet"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const std::string log = (dir / "first.log").string();
+  const pid_t pid = weft::app::test::spawn_weft({"run", scene.string(), "-o", out.string(), "--quiet"}, log);
+  ASSERT_GT(pid, 0);
   // Until the first run holds the lock (at most 60 s on a loaded machine; it takes milliseconds).
   bool is_held = false;
   for (int i = 0; i < 6000 && !is_held; ++i) {

@@ -1,10 +1,8 @@
 // Production caches: a run killed at any of its most harmful points, or stopped by SIGTERM, resumes to a cache
 // equal bit for bit to an uninterrupted run's; frame chunks run one after another equal one run; the result does
 // not depend on the thread count; the cache describes the run; bad checkpoints are clear errors.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,8 +17,6 @@
 #include "weft/cache/checkpoint.hpp"
 #include "weft/cache/hdf5_reader.hpp"
 #include "weft/sim/stage_state.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -123,19 +119,9 @@ TEST(Resume, SigtermStopsCleanlyWithExitFiveAndAResumeLine) {
   const fs::path dir = temp_dir();
   const fs::path full = reference(dir);
   const fs::path scene = dir / "s.json", out = dir / "term";
-  const std::string binary = WEFT_BINARY, scene_arg = scene.string(), out_arg = out.string(),
-                    log = (dir / "log").string();
-  std::vector<std::string> args = {binary, "run", scene_arg, "-o", out_arg, "--threads", "1"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const std::string scene_arg = scene.string(), out_arg = out.string(), log = (dir / "log").string();
+  const pid_t pid = weft::app::test::spawn_weft({"run", scene_arg, "-o", out_arg, "--threads", "1"}, log);
+  ASSERT_GT(pid, 0);
   // Stop it once it has written a few frames (run.json appears with the first).
   for (int i = 0; i < 2000; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

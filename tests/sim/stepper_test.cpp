@@ -10,20 +10,26 @@
 namespace weft::sim {
 namespace {
 
-TEST(Stepper, StrainThatHalvingDoesNotCureGoesNonStrictEvenBetweenAcceptedSteps) {
-  // A 1 m sheet (8 x 8) pulled by its four corners to 1.5 times its size over 1 s: past 1.1 times no dt keeps the
-  // edges within the strain limit. Here steps at the halved dt are accepted in between (strain just within 1.01
-  // times the limit), so rejections never come three in a row; counting only those halved dt to dt_min by frame 6
-  // (exit 1). The frame must instead go on non-strictly at a quarter of the dt that first failed.
-  const scene::Scene s = scene::load_scene_text(R"({
-    "frames": {"end": 12, "fps": 24},
+// A 1 m sheet (8 x 8) pulled by its four corners to 1.5 times its size over 1 s, `end` frames at 24 fps.
+scene::Scene pulled_sheet(int end) {
+  const std::string text = R"({
+    "frames": {"end": )" + std::to_string(end) +
+                           R"(, "fps": 24},
     "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [1, 1], "resolution": [8, 8]}},
                 "transform": {"translate": [0, 1, 0]}, "material": {"preset": "cotton"},
                 "pins": [{"vertices": [0], "motion": [{"time": 0}, {"time": 1, "translate": [-0.25, 0, -0.25]}]},
                          {"vertices": [7], "motion": [{"time": 0}, {"time": 1, "translate": [0.25, 0, -0.25]}]},
                          {"vertices": [56], "motion": [{"time": 0}, {"time": 1, "translate": [-0.25, 0, 0.25]}]},
-                         {"vertices": [63], "motion": [{"time": 0}, {"time": 1, "translate": [0.25, 0, 0.25]}]}]}]})",
-                                                "stretched.json", ".");
+                         {"vertices": [63], "motion": [{"time": 0}, {"time": 1, "translate": [0.25, 0, 0.25]}]}]}]})";
+  return scene::load_scene_text(text, "stretched.json", ".");
+}
+
+TEST(Stepper, StrainThatHalvingDoesNotCureGoesNonStrictEvenBetweenAcceptedSteps) {
+  // A 1 m sheet (8 x 8) pulled by its four corners to 1.5 times its size over 1 s: past 1.1 times no dt keeps the
+  // edges within the strain limit. Here steps at the halved dt are accepted in between (strain just within 1.01
+  // times the limit), so rejections never come three in a row; counting only those halved dt to dt_min by frame 6
+  // (exit 1). The frame must instead go on non-strictly at a quarter of the dt that first failed.
+  const scene::Scene s = pulled_sheet(12);
   World world(s);
   Stepper stepper(world);
   int non_strict = 0;
@@ -41,15 +47,7 @@ TEST(Stepper, StrainThatHalvingDoesNotCureGoesNonStrictEvenBetweenAcceptedSteps)
 TEST(Stepper, AStepRejectedForStrainSaysSoByItsStage) {
   // The sheet of the test above, stepped strictly at the stable dt: once the corners have pulled it past what the
   // strain limit allows, a step is rejected by the strain limit, the stage the stepper retries non-strictly.
-  const scene::Scene s = scene::load_scene_text(R"({
-    "frames": {"end": 24, "fps": 24},
-    "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [1, 1], "resolution": [8, 8]}},
-                "transform": {"translate": [0, 1, 0]}, "material": {"preset": "cotton"},
-                "pins": [{"vertices": [0], "motion": [{"time": 0}, {"time": 1, "translate": [-0.25, 0, -0.25]}]},
-                         {"vertices": [7], "motion": [{"time": 0}, {"time": 1, "translate": [0.25, 0, -0.25]}]},
-                         {"vertices": [56], "motion": [{"time": 0}, {"time": 1, "translate": [-0.25, 0, 0.25]}]},
-                         {"vertices": [63], "motion": [{"time": 0}, {"time": 1, "translate": [0.25, 0, 0.25]}]}]}]})",
-                                                "stretched.json", ".");
+  const scene::Scene s = pulled_sheet(24);
   World world(s);
   const double dt = world.stable_dt();
   StepReport r;
