@@ -86,7 +86,7 @@ TEST(Limits, AbsurdSubstepsPerFrameAreRefusedByCheckAndRun) {
 
 TEST(Limits, AbsurdSubstepsAtTheStableStepAreRefusedByCheckAndRun) {
   // A very stiff bend on 2.5 cm edges, undamped (Kelvin-Voigt damping would make it stable to 2 tau), needs about
-  // 1e-8 s steps (B = 1e8 N m): 5e6 a frame. With dt_min lowered the stepper would take them all (before: check exit 0,
+  // 4e-9 s steps (B = 1e8 N m): 1e7 a frame. With dt_min lowered the stepper would take them all (before: check exit 0,
   // run never ended).
   const fs::path dir = temp_dir();
   const fs::path scene = write(dir / "s.json", R"({"frames": {"end": 2}, "solver": {"dt_min": 1e-12},
@@ -97,8 +97,8 @@ TEST(Limits, AbsurdSubstepsAtTheStableStepAreRefusedByCheckAndRun) {
     const Result r = run_weft_within(kTimeLimit, command);
     EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
     EXPECT_TRUE(contains(r,
-                         "s.json:1:12: /frames/fps: a frame of 0.0417 s at the stable dt 7.74e-09 s (the stiffest "
-                         "material on the shortest edge) takes about 5.39e+06 substeps; at most 1000000 per frame "
+                         "s.json:1:12: /frames/fps: a frame of 0.0417 s at the stable dt 3.55e-09 s (the stiffest "
+                         "material on the shortest edge) takes about 1.17e+07 substeps; at most 1000000 per frame "
                          "are allowed"))
         << r.output;
   }

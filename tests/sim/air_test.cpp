@@ -30,7 +30,7 @@ void run_frames(const scene::Scene& s, World& world) {
 // A horizontal 0.5 m sheet of `density` kg/m^2 falling freely for `frames` frames at 24 fps.
 scene::Scene falling_sheet(const std::string& integrator, const std::string& air, int frames) {
   return scene_from(R"({"frames": {"end": )" + std::to_string(frames) + R"(, "fps": 24}, "air": )" + air + R"(,
-    "solver": {"integrator": ")" +
+    "solver": {"cg_tolerance": 1e-7, "integrator": ")" +
                     integrator + R"("},
     "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [0.5, 0.5], "resolution": [8, 8]}},
                 "transform": {"translate": [0, 3, 0]}, "material": {"preset": "cotton"}}]})");
@@ -42,7 +42,8 @@ TEST(Air, FallingFlatSheetReachesTheTerminalVelocity) {
   // exactly flat, but with lift a face-on fall is unstable to gliding (as a dropped sheet of paper is), and the
   // in-plane round-off of the membrane grows at rho C_l v_t / (2 mu) = 3 /s into 3e-4 m/s of sideways speed by 1.5 s.
   // v(t) = v_t tanh(g t / v_t): after 1.5 s (9.4 time constants) 2e-8 short. The step's equilibrium is exact
-  // (model test), so what is left is the damping solve's tolerance (1e-5 of the right-hand side): 1e-4 rel.
+  // (model test), so what is left is the damping solve's tolerance, 1e-7 of the right-hand side here (at the default
+  // 1e-5 the sideways speed reached 1.4e-4 v_t): 1e-4 rel.
   for (const std::string integrator : {"bridson2003", "backward_euler"}) {
     const scene::Scene s = falling_sheet(integrator, R"({"density": 1.2, "drag": 1.0, "lift": 0, "friction": 0})", 37);
     World world(s);
@@ -98,7 +99,7 @@ TEST(Air, StillAirTakesEnergyFromASheetInFlight) {
 scene::Scene hanging_sheet(const std::string& air, int frames, const std::string& material,
                            const std::string& integrator = "bridson2003") {
   return scene_from(R"({"frames": {"end": )" + std::to_string(frames) + R"(, "fps": 24}, "air": )" + air + R"(,
-    "solver": {"integrator": ")" +
+    "solver": {"cg_tolerance": 1e-7, "integrator": ")" +
                     integrator + R"("},
     "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [0.5, 0.5], "resolution": [10, 10]}},
                 "transform": {"translate": [0, 1, 0], "rotate": [90, 0, 0]}, "material": )" +

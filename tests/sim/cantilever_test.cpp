@@ -141,10 +141,12 @@ TEST(Cantilever, FabricADroopsLikeTheElasticaAlongAndAcrossTheWarpWithBothIntegr
     }
 }
 
-TEST(Cantilever, FabricADroopsLikeTheElasticaOnAnUnstructuredStrip) {
-  Strip s{"cotton_broadcloth"};
-  s.mesh = "strip_unstructured_2p5mm.obj";
-  EXPECT_NEAR(droop(s), elastica_droop(2.0), kTolerance);
+TEST(Cantilever, FabricADroopsLikeTheElasticaOnUnstructuredAndBiasStrips) {
+  for (const char* mesh : {"strip_unstructured_2p5mm.obj", "strip_bias_2p5mm.obj"}) {
+    Strip s{"cotton_broadcloth"};
+    s.mesh = mesh;
+    EXPECT_NEAR(droop(s), elastica_droop(2.0), kTolerance) << mesh;
+  }
 }
 
 TEST(Cantilever, EveryMatsudairaPresetDroopsLikeTheElasticaAtTwoResolutions) {

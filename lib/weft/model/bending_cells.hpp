@@ -17,8 +17,9 @@
 // 1.5 times B/2 kappa^2 depending on the direction of the fold against the triangles.
 // A boundary vertex misses the hinges of its boundary edges, so the Steiner sum does not hold there: its whole S comes
 // from the fit, over its own hinges and its neighbours'. Rolled onto a cylinder, any mesh then stores B/2 kappa^2 per
-// unit area to about 1% (tests/model/bending_resolution_test.cpp). At the edge of a pinned patch (a clamp) a cell has
-// the area and hinges of the free side only, where the curvature is.
+// unit area to about 1% (tests/model/bending_resolution_test.cpp); each own hinge's residual against that fit gets a
+// cell of its own (a fold zig-zagging along the edge, which the fit cannot see). At the edge of a pinned patch (a
+// clamp) a cell has the area and hinges of the free side only, where the curvature is.
 #include <array>
 #include <vector>
 
@@ -32,7 +33,8 @@ struct Hinge;
 inline constexpr int kChannels = 3;
 using Channels = std::array<double, kChannels>;
 
-/// One vertex's cell: W = sum_j stiffness_j / 2 * c_j^2, damping forces -sum_j damping_j (dc_j/dt) grad c_j.
+/// One vertex's cell (or a boundary hinge's residual): W = sum_j stiffness_j / 2 * c_j^2, damping forces -sum_j
+/// damping_j (dc_j/dt) grad c_j.
 struct BendingCell {
   int vertex = 0;        ///< the centre
   Channels stiffness{};  ///< B / (2 A) (N/m) for M; 2 B A (N m^3) for the deviator's two parts
