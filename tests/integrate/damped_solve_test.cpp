@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "weft/scene/grid.hpp"
+#include "../support/grid_cloth.hpp"
 
 namespace weft::integrate {
 namespace {
@@ -14,14 +14,7 @@ namespace {
 // A 6 x 5 vertex cotton-like patch, 0.5 m x 0.4 m; the test stretches and crumples it so D is far from block
 // diagonal.
 scene::Cloth patch() {
-  scene::Cloth c;
-  c.name = "patch";
-  c.pointer = "/cloths/0";
-  const scene::TriangleMesh mesh = scene::make_grid(0.5, 0.4, 6, 5);
-  c.positions = mesh.positions;
-  c.triangles = mesh.triangles;
-  c.material = {"", 0.15, 261.0, 105.0, 1.2e-5, 0.05, 0.3, 3e-4};
-  return c;
+  return test::grid_cloth("patch", 0.5, 0.4, 6, 5, {"", 0.15, 261.0, 105.0, 1.2e-5, 0.05, 0.3, 3e-4});
 }
 
 TEST(DampedHalfStep, SolvesTheImplicitSystemAndHoldsPins) {

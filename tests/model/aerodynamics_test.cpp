@@ -9,7 +9,7 @@
 #include <cmath>
 #include <random>
 
-#include "weft/scene/grid.hpp"
+#include "../support/grid_cloth.hpp"
 
 namespace weft::model {
 namespace {
@@ -110,16 +110,7 @@ TEST(TriangleAirForce, RateBoundsTheVelocityJacobian) {
 }
 
 // A flat 1 m sheet of n x n vertices in the XZ plane, of material m.
-scene::Cloth grid_sheet(int n, const scene::Material& m) {
-  scene::Cloth c;
-  c.name = "sheet";
-  c.pointer = "/cloths/0";
-  const scene::TriangleMesh mesh = scene::make_grid(1.0, 1.0, n, n);
-  c.positions = mesh.positions;
-  c.triangles = mesh.triangles;
-  c.material = m;
-  return c;
-}
+scene::Cloth grid_sheet(int n, const scene::Material& m) { return test::grid_cloth("sheet", 1.0, 1.0, n, n, m); }
 
 // A 32 x 32 vertex sheet, 1 m, perturbed out of plane: more than one 512-element block of triangles and vertices.
 ClothSystem wavy_sheet() {

@@ -6,25 +6,19 @@
 #include <cmath>
 #include <random>
 
+#include "../support/grid_cloth.hpp"
 #include "weft/core/error.hpp"
 #include "weft/model/bending.hpp"
 #include "weft/model/cloth_system.hpp"
 #include "weft/model/membrane.hpp"
-#include "weft/scene/grid.hpp"
 
 namespace weft::model {
 namespace {
 
 // A 4 x 3 vertex patch, 0.3 m x 0.2 m, in the XZ plane, alternating diagonals: enough for hinges of both kinds.
 scene::Cloth small_patch() {
-  scene::Cloth c;
-  c.name = "patch";
-  c.pointer = "/cloths/0";
-  const scene::TriangleMesh mesh = scene::make_grid(0.3, 0.2, 4, 3);
-  c.positions = mesh.positions;
-  c.triangles = mesh.triangles;
-  c.material = {"", 0.15, 261.0, 105.0, 1.2e-5, 1e-3, 0.3, 3e-4};  // cotton-like, SI
-  return c;
+  return test::grid_cloth("patch", 0.3, 0.2, 4, 3,
+                          {"", 0.15, 261.0, 105.0, 1.2e-5, 1e-3, 0.3, 3e-4});  // cotton-like, SI
 }
 
 Vec3s perturbed(const Vec3s& x, double amount, unsigned seed) {

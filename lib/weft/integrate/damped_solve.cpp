@@ -44,23 +44,13 @@ std::array<double, K> sweep_colors(const std::vector<std::vector<int>>& groups, 
   return total;
 }
 
-}  // namespace
-
-SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces& forces, double h, const Vec3s& v_in,
-                             const Vec3s& f_explicit, const Vec3& gravity, const Vec3s& pinned_velocity,
-                             double tolerance, int max_iterations, SolveWorkspace& w, Vec3s& warm_start, Vec3s& v_out) {
+// Conjugate gradients on the free rows, preconditioned with symmetric Gauss-Seidel, from v_out; at most
+// max_iterations.
+SolveReport gauss_seidel_cg(const model::ClothSystem& s, const model::DampingMatrix& d, double h, double tolerance,
+                            int max_iterations, SolveWorkspace& w, Vec3s& v_out) {
   const int n = s.vertex_count;
   SolveReport report;
-  for (Vec3s* v : {&w.b, &w.r, &w.z, &w.p, &w.t, &w.u, &w.y, &w.c, &v_out}) v->resize(n);
-  const bool is_warm = int(warm_start.size()) == n;
-  // Start from the explicit update (exact when damping is zero) plus the last solve's damping correction.
-  // Pinned rows stay zero in every solver vector, so they drop out of the sweeps below.
-  const model::DampingMatrix& d = forces.damping_matrix();
-  w.inverse.resize(n);
   tbb::parallel_for(0, n, [&](int i) {
-    w.b[i] = s.mass[i] * v_in[i] + h * (f_explicit[i] + s.mass[i] * gravity);
-    v_out[i] =
-        s.is_pinned[i] ? pinned_velocity[i] : Vec3(w.b[i] / s.mass[i] + (is_warm ? warm_start[i] : Vec3::Zero()));
     w.inverse[i] = s.is_pinned[i] ? Mat3::Zero() : Mat3((s.mass[i] * Mat3::Identity() + h * d.diagonal(i)).inverse());
     w.r[i] = w.z[i] = w.p[i] = w.t[i] = w.u[i] = w.y[i] = w.c[i] = Vec3::Zero();
   });
@@ -116,6 +106,101 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
   }
   report.relative_residual = b_sq > 0.0 ? std::sqrt(std::max(rz, 0.0) / b_sq) : 0.0;
   report.is_converged = std::sqrt(std::max(rz, 0.0)) <= target || b_sq == 0.0;
+  return report;
+}
+
+// Conjugate gradients on the free rows from v_out, preconditioned with w.factor.
+SolveReport factored_cg(const model::ClothSystem& s, const model::DampingMatrix& d, double h, double tolerance,
+                        int max_iterations, SolveWorkspace& w, Vec3s& v_out) {
+  const int n = s.vertex_count;
+  SolveReport report;
+  const auto times_a = [&](int i, const Vec3s& x) -> Vec3 { return s.mass[i] * x[i] + h * d.row_times(i, x); };
+  tbb::parallel_for(0, n, [&](int i) { w.r[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(w.b[i] - times_a(i, v_out)); });
+  w.factor.apply(s, w.b, w.u);
+  const double b_sq = for_each_vertex_sum<1>(
+      n, [&](int i) -> std::array<double, 1> { return {s.is_pinned[i] ? 0.0 : w.b[i].dot(w.u[i])}; })[0];
+  w.factor.apply(s, w.r, w.z);
+  double rz = for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> { return {w.r[i].dot(w.z[i])}; })[0];
+  const double target = tolerance * std::sqrt(std::max(b_sq, 0.0));
+  w.p = w.z;
+  while (std::sqrt(std::max(rz, 0.0)) > target && report.iterations < max_iterations) {
+    const double pq = for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> {
+      w.c[i] = s.is_pinned[i] ? Vec3::Zero() : times_a(i, w.p);
+      return {w.p[i].dot(w.c[i])};
+    })[0];
+    if (!(pq > 0.0)) break;
+    const double alpha = rz / pq;
+    tbb::parallel_for(0, n, [&](int i) {
+      v_out[i] += alpha * w.p[i];
+      w.r[i] -= alpha * w.c[i];
+    });
+    w.factor.apply(s, w.r, w.z);
+    const double rz_next =
+        for_each_vertex_sum<1>(n, [&](int i) -> std::array<double, 1> { return {w.r[i].dot(w.z[i])}; })[0];
+    const double beta = rz_next / rz;
+    rz = rz_next;
+    tbb::parallel_for(0, n, [&](int i) { w.p[i] = w.z[i] + beta * w.p[i]; });
+    ++report.iterations;
+  }
+  report.relative_residual = b_sq > 0.0 ? std::sqrt(std::max(rz, 0.0) / b_sq) : 0.0;
+  report.is_converged = std::sqrt(std::max(rz, 0.0)) <= target || b_sq == 0.0;
+  return report;
+}
+
+}  // namespace
+
+SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces& forces, double h, const Vec3s& v_in,
+                             const Vec3s& f_explicit, const Vec3& gravity, const Vec3s& pinned_velocity,
+                             double tolerance, int max_iterations, SolveWorkspace& w, Vec3s& warm_start, Vec3s& v_out) {
+  const int n = s.vertex_count;
+  for (Vec3s* v : {&w.b, &w.r, &w.z, &w.p, &w.t, &w.u, &w.y, &w.c, &v_out}) v->resize(n);
+  w.inverse.resize(n);
+  const bool is_warm = int(warm_start.size()) == n;
+  // Start from the explicit update (exact when damping is zero) plus the last solve's damping correction.
+  // Pinned rows stay zero in every solver vector, so they drop out of the sweeps below.
+  const model::DampingMatrix& d = forces.damping_matrix();
+  const auto start = [&] {
+    tbb::parallel_for(0, n, [&](int i) {
+      w.b[i] = s.mass[i] * v_in[i] + h * (f_explicit[i] + s.mass[i] * gravity);
+      v_out[i] =
+          s.is_pinned[i] ? pinned_velocity[i] : Vec3(w.b[i] / s.mass[i] + (is_warm ? warm_start[i] : Vec3::Zero()));
+    });
+  };
+  start();
+  SolveReport report;
+  if (!w.is_factored_mode) {
+    report = gauss_seidel_cg(s, d, h, tolerance, max_iterations, w, v_out);
+    if (!report.is_converged) {  // too stiff for Gauss-Seidel: factor, for the rest of the frame
+      w.is_factored_mode = true;
+      start();
+    }
+  }
+  if (w.is_factored_mode) {
+    const int gauss_seidel_iterations = report.iterations;
+    const auto factor = [&] {
+      w.factor.factor(s, d, h);
+      ++report.factorizations;
+    };
+    if (!w.factor.is_factored()) factor();
+    const bool is_fresh = report.factorizations > 0;
+    if (w.factor.is_factored()) {
+      const SolveReport first = factored_cg(s, d, h, tolerance, max_iterations, w, v_out);
+      report.iterations = gauss_seidel_iterations + first.iterations;
+      report.relative_residual = first.relative_residual;
+      report.is_converged = first.is_converged;
+      // A factor of older steps that no longer helps: refactor now, or before the next solve.
+      if (!first.is_converged && !is_fresh) {
+        start();
+        factor();
+        const SolveReport again = factored_cg(s, d, h, tolerance, max_iterations, w, v_out);
+        report.iterations += again.iterations;
+        report.relative_residual = again.relative_residual;
+        report.is_converged = again.is_converged;
+      } else if (first.iterations > kFactorIterations) {
+        w.factor.forget();
+      }
+    }
+  }
   warm_start.resize(n);
   tbb::parallel_for(
       0, n, [&](int i) { warm_start[i] = s.is_pinned[i] ? Vec3::Zero() : Vec3(v_out[i] - w.b[i] / s.mass[i]); });

@@ -45,6 +45,14 @@ class DampingMatrix {
   const std::vector<std::vector<int>>& colors() const { return colors_; }
   /// The diagonal block of vertex i.
   const Mat3& diagonal(int i) const { return diagonal_[i]; }
+  /// Calls f(j, D_ij) for each neighbour j of vertex i, in row order.
+  template <class F>
+  void for_each_link(int i, F&& f) const {
+    for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+      const Neighbour& n = row_[k];
+      f(n.vertex, n.is_first ? Mat3(edge_block_[n.edge]) : Mat3(edge_block_[n.edge].transpose()));
+    }
+  }
 
  private:
   [[gnu::always_inline]] Vec3 neighbours_times(int begin, int end, const Vec3s& v) const {

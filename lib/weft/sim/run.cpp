@@ -189,6 +189,7 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
     cache::FrameRecord r = record_of(frame, world.state().t, wall, a.substeps, q);
     r.extra["rejected_steps"] = a.rejections;
     r.extra["cg_iterations"] = a.cg_iterations;
+    r.extra["factorizations"] = a.factorizations;
     r.extra["strain_exceeded_steps"] = a.strain_exceeded_steps;
     r.extra["unresolved_contact_steps"] = a.unresolved_steps;
     add_field_stats(world, r);

@@ -27,6 +27,7 @@ double Stepper::dt_cap() const {
 AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<bool>* stop) {
   AdvanceReport report;
   report.dt_smallest = std::numeric_limits<double>::infinity();
+  world_.start_frame();
   const double dt_min = world_.solver().dt_min;
   // Strain or contact failures that halving dt does not cure (a pinch): once such a failure comes back at kRetries
   // halvings below the dt it first stopped in this frame, the step goes back to that dt and is taken non-strictly,
@@ -54,6 +55,7 @@ AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<boo
     const double t1 = (t_end - t <= dt * 1.01) ? t_end : t + dt;
     const StepReport step = world_.step(t1, is_strict);
     report.cg_iterations += step.cg_iterations;
+    report.factorizations += step.factorizations;
     if (!step.is_accepted) {
       ++report.rejections;
       const bool is_held =

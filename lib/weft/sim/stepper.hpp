@@ -12,6 +12,7 @@ struct AdvanceReport {
   int rejections = 0;      ///< rejected steps (each halved dt)
   double dt_smallest = 0;  ///< s
   int cg_iterations = 0;
+  int factorizations = 0;         ///< sparse Cholesky factors of the solves, rejected steps included
   int strain_exceeded_steps = 0;  ///< steps accepted with strain over the limit (see kRetries)
   int unresolved_steps = 0;       ///< steps accepted with vertices left inside an obstacle
   bool is_interrupted = false;    ///< `stop` was set: the frame is unfinished

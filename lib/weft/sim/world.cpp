@@ -247,6 +247,7 @@ StepReport World::judge(const integrate::SolveReport& first, const integrate::So
                         bool is_strict, const std::string& self_contact_failure) const {
   StepReport report;
   report.cg_iterations = first.iterations + second.iterations;
+  report.factorizations = first.factorizations + second.factorizations;
   report.max_strain = response::max_edge_strain(system_, state_.x);
   report.unresolved_contacts = unresolved;
   report.is_strain_exceeded = report.max_strain > solver_.strain_limit * 1.01;

@@ -45,6 +45,7 @@ struct StepReport {
   FailedStage failed_stage = FailedStage::kNone;
   std::string detail;
   int cg_iterations = 0;
+  int factorizations = 0;  ///< sparse Cholesky factors of the solves (integrate/factored_preconditioner.hpp)
   double max_strain = 0.0;
   bool is_strain_exceeded = false;  ///< strain over the limit (accepted only by step(t1, false))
   int unresolved_contacts = 0;      ///< vertices left inside an obstacle (accepted only by step(t1, false))
@@ -72,6 +73,8 @@ class World {
   /// Puts the world in a checkpointed state: positions, velocities and time, the solve's first guess, and the
   /// stages' state. InputError when they do not fit this world.
   void restore(const State& state, const Vec3s& warm_start, const StageState& stages);
+  /// Called before each frame's steps: the solver's choices restart (integrate::SolveWorkspace::start_frame).
+  void start_frame() { solve_work_.start_frame(); }
   const model::ClothSystem& system() const { return system_; }
   /// Cloth-cloth contact, when the scene asks for it.
   const std::optional<failsafe::SelfContact>& self_contact() const { return self_contact_; }

@@ -1,0 +1,34 @@
+#pragma once
+// A sparse Cholesky factor of A = M + h D (Eigen's SimplicialLLT, AMD ordering), the damped solve's preconditioner
+// when block Gauss-Seidel is not enough: stiff bending on fine meshes (a 1.25 mm cantilever strip took 250
+// Gauss-Seidel CG iterations a solve). Factored fresh it solves A exactly; kept for the next solves of a frame, whose
+// A differs by the motion of one step, it leaves conjugate gradients a few iterations. The sparsity is that of the
+// damping matrix, analysed once; pinned rows are the identity (they are held, not solved for).
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <vector>
+
+#include "weft/model/cloth_system.hpp"
+#include "weft/model/damping_matrix.hpp"
+
+namespace weft::integrate {
+
+class FactoredPreconditioner {
+ public:
+  /// Factors M + h d.
+  void factor(const model::ClothSystem& system, const model::DampingMatrix& d, double h);
+  /// z = A^-1 r for the factored A (pinned rows of z are zero).
+  void apply(const model::ClothSystem& system, const Vec3s& r, Vec3s& z) const;
+  bool is_factored() const { return is_factored_; }
+  /// Forgets the factor (not the analysed sparsity): the next solve factors afresh.
+  void forget() { is_factored_ = false; }
+
+ private:
+  Eigen::SparseMatrix<double> a_;  // lower triangle
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
+  std::vector<Eigen::Triplet<double>> entries_;
+  bool is_analysed_ = false, is_factored_ = false;
+  mutable Eigen::VectorXd rhs_, solution_;
+};
+
+}  // namespace weft::integrate
