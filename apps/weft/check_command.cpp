@@ -25,6 +25,7 @@ int check_command(const std::string& path) {
       std::printf("  %-5s %-18s %s\n", s.is_run ? "run" : "skip", s.name.c_str(), s.why.c_str());
     std::printf("stable dt: %.3g s, dt: %.3g s, about %.0f substeps per frame, %.0f in all (contacts may add more)\n",
                 p.stable_dt, p.dt, p.substeps_per_frame, p.substeps_per_frame * p.frames);
+    std::printf("step limit: %s\n", p.step_limit.c_str());
     std::printf("memory: about %s (limit %s, %s)\n", format_bytes(p.memory_bytes).c_str(),
                 format_bytes(p.memory_limit.bytes).c_str(), p.memory_limit.source.c_str());
     std::printf("output dir: %s\n", scene.output.dir.c_str());

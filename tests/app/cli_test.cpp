@@ -103,6 +103,31 @@ TEST(Cli, CheckPrintsThePlanAndWhatItLeavesOut) {
   EXPECT_NE(r.output.find("substeps per frame"), std::string::npos) << r.output;
 }
 
+TEST(Cli, CheckNamesWhatLimitsTheStepAndRunCountsItPerFrame) {
+  const fs::path dir = temp_dir();
+  // Cotton on 10 cm edges: the membrane bounds the default scheme's step. A 1 N m board: bending does.
+  for (const auto& [material, limit] : {std::pair<std::string, std::string>{R"("preset": "cotton")", "membrane"},
+                                        {R"("preset": "cotton", "bending_stiffness": 1)", "bending"}}) {
+    const fs::path scene =
+        write(dir / "s.json", scene_text(material, R"({"grid": {"size": [0.5, 0.5], "resolution": [6, 6]}})",
+                                         R"("hdf5": false, "obj": false)"));
+    const Result r = run_weft("check " + scene.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("step limit: " + limit), std::string::npos) << r.output;
+    // Every accepted step of a frame is counted once, under what set its dt.
+    const Result run = run_weft("run " + scene.string() + " -o " + (dir / "out").string() + " --quiet");
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    std::ifstream in(dir / "out" / "run.json");
+    const nlohmann::json log = nlohmann::json::parse(in);
+    for (const nlohmann::json& f : log["frames"]) {
+      int counted = 0;
+      for (const auto& [name, steps] : f["step_limits"].items()) counted += steps.get<int>();
+      EXPECT_EQ(counted, f["substeps"].get<int>()) << f.dump();
+    }
+    fs::remove_all(dir / "out");
+  }
+}
+
 struct BadScene {
   const char* name;
   std::string material;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "weft/model/stability.hpp"
+
 namespace weft::sim {
 namespace {
 
@@ -45,6 +47,43 @@ std::string air_summary(const scene::Air& air, int triangles) {
   return s.str();
 }
 
+// Which bound sets the largest step: solver.dt_max, or the stable dt of the explicit forces, with the membrane's and
+// the bending's own bounds beside it (model/stability.hpp), and what may shorten it at run time.
+std::string step_limit_text(const scene::Scene& scene, const World& world) {
+  const scene::Solver& solver = scene.solver;
+  const bool is_implicit = solver.integrator == scene::Integrator::kBackwardEuler;
+  const auto bound = [&](model::StabilityLimits l) {
+    return is_implicit ? model::backward_euler_timestep(l, solver.cfl, solver.strain_limit)
+                       : model::stable_timestep(l, solver.cfl, solver.strain_limit);
+  };
+  model::StabilityLimits membrane = world.stability_limits(), bending = membrane;
+  membrane.bending_frequency = 0.0;
+  bending.membrane_frequency = 0.0;
+  const double by_membrane = bound(membrane), by_bending = bound(bending);
+  const auto seconds = [](double dt) {
+    std::ostringstream s;
+    s.precision(3);
+    if (std::isfinite(dt))
+      s << dt << " s";
+    else
+      s << "no bound";
+    return s.str();
+  };
+  std::ostringstream s;
+  s.precision(3);
+  if (solver.dt_max <= world.stable_dt())
+    s << "solver.dt_max";
+  else if (by_bending < by_membrane)
+    s << "bending";
+  else
+    s << "membrane stretch and shear";
+  s << " (alone: membrane " << seconds(by_membrane) << ", bending " << seconds(by_bending) << ", solver.dt_max "
+    << seconds(solver.dt_max) << "); at run time also each step's displacement (at most "
+    << world.max_step_displacement() * 1e3 << " mm), obstacles' speed, the air, and halvings after rejected steps "
+    << "(contact, strain limiting): run.json step_limits counts them per frame";
+  return s.str();
+}
+
 }  // namespace
 
 Plan make_plan(const scene::Scene& scene, const World& world, const std::string& dir) {
@@ -59,6 +98,7 @@ Plan make_plan(const scene::Scene& scene, const World& world, const std::string&
   p.stable_dt = world.stable_dt();
   p.dt = std::min(scene.solver.dt_max, world.stable_dt());
   p.substeps_per_frame = std::ceil(1.0 / scene.frames.fps / p.dt);
+  p.step_limit = step_limit_text(scene, world);
   p.memory_bytes = scene::run_memory_bytes(scene);
   p.memory_limit = weft::memory_limit();
 

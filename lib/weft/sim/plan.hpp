@@ -23,6 +23,7 @@ struct Plan {
   double stable_dt = 0.0;            ///< s
   double dt = 0.0;                   ///< s, the largest step the solver will take
   double substeps_per_frame = 0.0;   ///< estimate at that dt (contacts may halve it)
+  std::string step_limit;            ///< what sets that dt, and each part's bound
   std::vector<std::string> outputs;  ///< files the run will write
   double memory_bytes = 0.0;         ///< estimate of the run's peak memory (scene/memory_estimate.hpp)
   MemoryLimit memory_limit;          ///< what the loader held it against

@@ -190,6 +190,9 @@ RunResult run_scene(const scene::Scene& scene, const RunOptions& options, const 
     r.extra["rejected_steps"] = a.rejections;
     r.extra["cg_iterations"] = a.cg_iterations;
     r.extra["factorizations"] = a.factorizations;
+    nlohmann::ordered_json limits = nlohmann::ordered_json::object();
+    for (int k = 0; k < kStepLimits; ++k) limits[step_limit_name(StepLimit(k))] = a.limited_by[k];
+    r.extra["step_limits"] = limits;
     r.extra["strain_exceeded_steps"] = a.strain_exceeded_steps;
     r.extra["unresolved_contact_steps"] = a.unresolved_steps;
     add_field_stats(world, r);

@@ -9,9 +9,29 @@
 
 namespace weft::sim {
 
+const char* step_limit_name(StepLimit limit) {
+  switch (limit) {
+    case StepLimit::kDtMax:
+      return "dt_max";
+    case StepLimit::kStability:
+      return "stability";
+    case StepLimit::kDisplacement:
+      return "displacement";
+    case StepLimit::kObstacleSpeed:
+      return "obstacle_speed";
+    case StepLimit::kAir:
+      return "air";
+    case StepLimit::kHalved:
+      return "halved";
+    case StepLimit::kFrameEnd:
+      return "frame_end";
+  }
+  return "";  // not reached: -Wswitch makes every value listed above
+}
+
 Stepper::Stepper(World& world) : world_(world), dt_(std::min(world.solver().dt_max, world.stable_dt())) {}
 
-double Stepper::dt_cap() const {
+Stepper::Cap Stepper::dt_cap() const {
   double speed = 0.0;
   for (const Vec3& v : world_.state().v) speed = std::max(speed, v.norm());
   const double dt_max = world_.solver().dt_max;
@@ -21,7 +41,12 @@ double Stepper::dt_cap() const {
   const double obstacle_speed = world_.obstacle_speed(t, t + dt_max);
   const double by_obstacle = obstacle_speed > 0.0 ? world_.max_step_displacement() / obstacle_speed : dt_max;
   // The air's drag is explicit: no solve may take more than its rate allows (World::air_dt_bound).
-  return std::min({dt_max, world_.stable_dt(), by_displacement, by_obstacle, world_.air_dt_bound()});
+  // The first of equal bounds names the limit: dt_max, then the stable dt, the vertices, obstacles and the air.
+  Cap cap{dt_max, StepLimit::kDtMax};
+  for (const Cap& c : {Cap{world_.stable_dt(), StepLimit::kStability}, Cap{by_displacement, StepLimit::kDisplacement},
+                       Cap{by_obstacle, StepLimit::kObstacleSpeed}, Cap{world_.air_dt_bound(), StepLimit::kAir}})
+    if (c.dt < cap.dt || !(c.dt == c.dt)) cap = c;  // NaN passes on, for the dt_min check
+  return cap;
 }
 
 AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<bool>* stop) {
@@ -43,16 +68,19 @@ AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<boo
     }
     const double t = world_.state().t;
     world_.prepare(t, t_end);  // fields for this frame interval, before dt reads the obstacles' speed
-    const double cap = dt_cap();
-    if (!(cap >= dt_min)) {  // also NaN: a state so fast that no allowed step can follow it
+    const Cap cap = dt_cap();
+    if (!(cap.dt >= dt_min)) {  // also NaN: a state so fast that no allowed step can follow it
       std::ostringstream m;
-      m << "the displacement bound needs dt " << cap << " s, below solver.dt_min " << dt_min
+      m << "the displacement bound needs dt " << cap.dt << " s, below solver.dt_min " << dt_min
         << " s (a vertex or obstacle moves too fast, or the air's drag is too strong for the fabric's weight)";
       throw SimulationError(m.str(), frame, t, "time step");
     }
-    double dt = std::min(dt_, cap);
+    const double dt = std::min(dt_, cap.dt);
     // Land exactly on the frame; fold a sliver of under 1% of dt into this step.
     const double t1 = (t_end - t <= dt * 1.01) ? t_end : t + dt;
+    const StepLimit limit = t_end - t < dt * 0.99 ? StepLimit::kFrameEnd
+                            : dt_ < cap.dt        ? StepLimit::kHalved
+                                                  : cap.limit;
     const StepReport step = world_.step(t1, is_strict);
     report.cg_iterations += step.cg_iterations;
     report.factorizations += step.factorizations;
@@ -77,6 +105,7 @@ AdvanceReport Stepper::advance_to(double t_end, int frame, const std::atomic<boo
       continue;
     }
     ++report.substeps;
+    ++report.limited_by[int(limit)];
     report.strain_exceeded_steps += step.is_strain_exceeded;
     report.unresolved_steps += step.unresolved_contacts > 0;
     report.dt_smallest = std::min(report.dt_smallest, t1 - t);

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 // Adaptive time stepping (Bridson et al. 2003, Sec. 4): the largest dt the stability estimate, the
 // displacement bound and dt_max allow; halved when a step is rejected, grown back after success.
 #include <atomic>
@@ -7,15 +8,24 @@
 
 namespace weft::sim {
 
+/// What set an accepted step's dt: solver.dt_max, the stable dt of the explicit forces (World::stable_dt), the
+/// displacement bound of the fastest vertex or of an obstacle near the cloth, the air's bound, a dt still halved after
+/// a rejected step (contact, strain limiting, a solve), or the end of the frame.
+enum class StepLimit { kDtMax, kStability, kDisplacement, kObstacleSpeed, kAir, kHalved, kFrameEnd };
+inline constexpr int kStepLimits = 7;
+/// The names run.json gives them, in enum order.
+const char* step_limit_name(StepLimit limit);
+
 struct AdvanceReport {
   int substeps = 0;        ///< accepted steps
   int rejections = 0;      ///< rejected steps (each halved dt)
   double dt_smallest = 0;  ///< s
   int cg_iterations = 0;
-  int factorizations = 0;         ///< sparse Cholesky factors of the solves, rejected steps included
-  int strain_exceeded_steps = 0;  ///< steps accepted with strain over the limit (see kRetries)
-  int unresolved_steps = 0;       ///< steps accepted with vertices left inside an obstacle
-  bool is_interrupted = false;    ///< `stop` was set: the frame is unfinished
+  int factorizations = 0;                     ///< sparse Cholesky factors of the solves, rejected steps included
+  int strain_exceeded_steps = 0;              ///< steps accepted with strain over the limit (see kRetries)
+  int unresolved_steps = 0;                   ///< steps accepted with vertices left inside an obstacle
+  bool is_interrupted = false;                ///< `stop` was set: the frame is unfinished
+  std::array<int, kStepLimits> limited_by{};  ///< accepted steps by what set their dt (StepLimit)
 };
 
 class Stepper {
@@ -36,7 +46,11 @@ class Stepper {
   static constexpr int kRetries = 3;
 
  private:
-  double dt_cap() const;
+  struct Cap {
+    double dt;
+    StepLimit limit;
+  };
+  Cap dt_cap() const;
 
   World& world_;
   double dt_;

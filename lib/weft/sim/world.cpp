@@ -59,7 +59,8 @@ World::World(const scene::Scene& scene)
   pins_.start(state_.x, state_.v);
 
   // Stability of the explicit elastic part with implicit Kelvin-Voigt damping (model/stability.hpp).
-  const model::StabilityLimits limits = model::stability_limits(system_);
+  stability_limits_ = model::stability_limits(system_);
+  const model::StabilityLimits& limits = stability_limits_;
   stable_dt_ = std::min(solver_.dt_max, solver_.integrator == scene::Integrator::kBackwardEuler
                                             ? model::backward_euler_timestep(limits, solver_.cfl, solver_.strain_limit)
                                             : model::stable_timestep(limits, solver_.cfl, solver_.strain_limit));

@@ -11,6 +11,7 @@
 #include "weft/model/aerodynamics.hpp"
 #include "weft/model/cloth_system.hpp"
 #include "weft/model/forces.hpp"
+#include "weft/model/stability.hpp"
 #include "weft/obstacle/obstacle.hpp"
 #include "weft/obstacle/pins.hpp"
 #include "weft/response/contact_rounds.hpp"
@@ -86,6 +87,8 @@ class World {
   const model::Aerodynamics& aerodynamics() const { return air_; }
   /// Largest stable dt of the explicit elastic step, s (cfl included).
   double stable_dt() const { return stable_dt_; }
+  /// The elastic frequencies and damping time behind stable_dt().
+  const model::StabilityLimits& stability_limits() const { return stability_limits_; }
   /// Largest dt (s, cfl included) at which the air's forces, taken explicitly from the current state with the wind
   /// anywhere in [t, t + dt_max], cannot overshoot: every solve's step h (dt / 2 for the default scheme, dt for
   /// backward Euler) has h d_i / m_i <= cfl (model::Aerodynamics::max_rate_per_mass). Infinite without air.
@@ -130,6 +133,7 @@ class World {
   Vec3s warm_start_;  ///< damping correction of the last solve, the next solve's first guess
   Vec3s f_elastic_;   ///< elastic forces at state_.x (the damping operator is linearised there too)
   double stable_dt_ = 0.0;
+  model::StabilityLimits stability_limits_;
   double max_step_displacement_ = 0.0;
 };
 
