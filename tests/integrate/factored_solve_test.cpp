@@ -67,5 +67,24 @@ TEST(FactoredSolve, AStiffSystemIsSolvedThroughTheFactorToTheTolerance) {
   EXPECT_EQ(third.iterations, first.iterations);
 }
 
+TEST(FactoredSolve, AFactorDearerThanTheIterationsItReplacesIsNotTaken) {
+  model::ClothSystem s = stiff_strip();
+  Vec3s x = s.rest, v_in(s.vertex_count, Vec3(0.0, 1.0, 0.0)), f_explicit(s.vertex_count, Vec3::Zero());
+  Vec3s pinned(s.vertex_count, Vec3::Zero()), f, v_out, warm;
+  x[40] += Vec3(0.0, 1e-3, 0.0);
+  model::InternalForces forces(s, true);
+  forces.set_stiffness_time(0.01);
+  forces.elastic(x, f);
+  SolveWorkspace work;
+  work.start_frame();
+  // Two Gauss-Seidel iterations do not solve it, and a factor costs more than two: the solve reports that it did not
+  // converge (the step is then rejected and dt halved) and takes no factor.
+  const SolveReport r =
+      damped_half_step(s, forces, 0.01, v_in, f_explicit, Vec3(0.0, -9.81, 0.0), pinned, 1e-10, 2, work, warm, v_out);
+  EXPECT_FALSE(r.is_converged);
+  EXPECT_EQ(r.factorizations, 0);
+  EXPECT_FALSE(work.is_factored_mode);
+}
+
 }  // namespace
 }  // namespace weft::integrate

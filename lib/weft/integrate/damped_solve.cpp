@@ -170,7 +170,8 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
   SolveReport report;
   if (!w.is_factored_mode) {
     report = gauss_seidel_cg(s, d, h, tolerance, max_iterations, w, v_out);
-    if (!report.is_converged) {  // too stiff for Gauss-Seidel: factor, for the rest of the frame
+    // Too stiff for Gauss-Seidel: factor, for the rest of the frame, where that costs less than the iterations.
+    if (!report.is_converged && w.factor.is_affordable(s, d, h, max_iterations)) {
       w.is_factored_mode = true;
       start();
     }

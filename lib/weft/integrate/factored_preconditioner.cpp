@@ -2,7 +2,27 @@
 
 namespace weft::integrate {
 
+double FactoredPreconditioner::Llt::flops() const {
+  double sum = 0.0;
+  for (int j = 0; j < int(m_nonZerosPerCol.size()); ++j)
+    sum += double(m_nonZerosPerCol[j] + 1) * (m_nonZerosPerCol[j] + 1);
+  return sum;
+}
+
+bool FactoredPreconditioner::is_affordable(const model::ClothSystem& s, const model::DampingMatrix& d, double h,
+                                           int iterations) {
+  if (!is_analysed_) assemble(s, d, h);
+  return llt_.flops() <= double(iterations) * 4.0 * (2.0 * a_.nonZeros());
+}
+
 void FactoredPreconditioner::factor(const model::ClothSystem& s, const model::DampingMatrix& d, double h) {
+  assemble(s, d, h);
+  llt_.factorize(a_);
+  // A = M + h D is positive definite while D is; a failure means degenerate elements, which the CG path reports.
+  is_factored_ = llt_.info() == Eigen::Success;
+}
+
+void FactoredPreconditioner::assemble(const model::ClothSystem& s, const model::DampingMatrix& d, double h) {
   const int n = s.vertex_count;
   entries_.clear();
   // Lower triangle by degree of freedom 3 i + a: block (i, j) with j < i, and the diagonal block's lower part.
@@ -29,9 +49,6 @@ void FactoredPreconditioner::factor(const model::ClothSystem& s, const model::Da
     llt_.analyzePattern(a_);
     is_analysed_ = true;
   }
-  llt_.factorize(a_);
-  // A = M + h D is positive definite while D is; a failure means degenerate elements, which the CG path reports.
-  is_factored_ = llt_.info() == Eigen::Success;
 }
 
 void FactoredPreconditioner::apply(const model::ClothSystem& s, const Vec3s& r, Vec3s& z) const {
