@@ -44,6 +44,12 @@ std::array<double, K> sweep_colors(const std::vector<std::vector<int>>& groups, 
   return total;
 }
 
+// The residual and verdict of a CG run that ended with r.z = rz, against b.z = b_sq and the target on sqrt(r.z).
+void finish(double rz, double b_sq, double target, SolveReport& report) {
+  report.relative_residual = b_sq > 0.0 ? std::sqrt(std::max(rz, 0.0) / b_sq) : 0.0;
+  report.is_converged = std::sqrt(std::max(rz, 0.0)) <= target || b_sq == 0.0;
+}
+
 // Conjugate gradients on the free rows, preconditioned with symmetric Gauss-Seidel, from v_out; at most
 // max_iterations.
 SolveReport gauss_seidel_cg(const model::ClothSystem& s, const model::DampingMatrix& d, double h, double tolerance,
@@ -104,8 +110,7 @@ SolveReport gauss_seidel_cg(const model::ClothSystem& s, const model::DampingMat
     rz = rz_next;
     ++report.iterations;
   }
-  report.relative_residual = b_sq > 0.0 ? std::sqrt(std::max(rz, 0.0) / b_sq) : 0.0;
-  report.is_converged = std::sqrt(std::max(rz, 0.0)) <= target || b_sq == 0.0;
+  finish(rz, b_sq, target, report);
   return report;
 }
 
@@ -142,8 +147,7 @@ SolveReport factored_cg(const model::ClothSystem& s, const model::DampingMatrix&
     tbb::parallel_for(0, n, [&](int i) { w.p[i] = w.z[i] + beta * w.p[i]; });
     ++report.iterations;
   }
-  report.relative_residual = b_sq > 0.0 ? std::sqrt(std::max(rz, 0.0) / b_sq) : 0.0;
-  report.is_converged = std::sqrt(std::max(rz, 0.0)) <= target || b_sq == 0.0;
+  finish(rz, b_sq, target, report);
   return report;
 }
 
@@ -184,20 +188,22 @@ SolveReport damped_half_step(const model::ClothSystem& s, model::InternalForces&
     };
     if (!w.factor.is_factored()) factor();
     const bool is_fresh = report.factorizations > 0;
+    report.iterations = gauss_seidel_iterations;
+    const auto solve = [&] {
+      const SolveReport r = factored_cg(s, d, h, tolerance, max_iterations, w, v_out);
+      report.iterations += r.iterations;
+      report.relative_residual = r.relative_residual;
+      report.is_converged = r.is_converged;
+      return r.iterations;
+    };
     if (w.factor.is_factored()) {
-      const SolveReport first = factored_cg(s, d, h, tolerance, max_iterations, w, v_out);
-      report.iterations = gauss_seidel_iterations + first.iterations;
-      report.relative_residual = first.relative_residual;
-      report.is_converged = first.is_converged;
+      const int iterations = solve();
       // A factor of older steps that no longer helps: refactor now, or before the next solve.
-      if (!first.is_converged && !is_fresh) {
+      if (!report.is_converged && !is_fresh) {
         start();
         factor();
-        const SolveReport again = factored_cg(s, d, h, tolerance, max_iterations, w, v_out);
-        report.iterations += again.iterations;
-        report.relative_residual = again.relative_residual;
-        report.is_converged = again.is_converged;
-      } else if (first.iterations > kFactorIterations) {
+        solve();
+      } else if (iterations > kFactorIterations) {
         w.factor.forget();
       }
     }

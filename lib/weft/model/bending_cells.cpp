@@ -3,8 +3,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <utility>
 
 #include "weft/model/bending.hpp"
 #include "weft/model/cloth_system.hpp"
@@ -129,23 +127,18 @@ BendingCells build_bending_cells(const Vec3s& rest, const Tris& triangles, const
     for (int v : t) in_held_triangle[v] = 1;
   }
   const std::vector<double> area = mixed_areas(rest, free_triangles, n);
-  // Hinges at each vertex (it is an end of their edge), in hinge order; neighbours from the triangles.
-  std::vector<std::vector<int>> at(n), neighbours(n);
+  // Hinges at each vertex (it is an end of their edge), in hinge order, and those of its ring (their edge faces it: it
+  // is a wing tip); neighbours from the triangles.
+  std::vector<std::vector<int>> at(n), ring(n), neighbours(n);
   for (int h = 0; h < int(hinges.size()); ++h) {
     if (is_held(hinges[h].v)) continue;
     at[hinges[h].v[2]].push_back(h);
     at[hinges[h].v[3]].push_back(h);
+    ring[hinges[h].v[0]].push_back(h);
+    ring[hinges[h].v[1]].push_back(h);
   }
-  // Each vertex's ring edges (the edges facing it in its triangles) that are hinges.
-  std::map<std::pair<int, int>, int> hinge_of_edge;
-  for (int h = 0; h < int(hinges.size()); ++h)
-    if (!is_held(hinges[h].v)) hinge_of_edge[std::minmax(hinges[h].v[2], hinges[h].v[3])] = h;
-  std::vector<std::vector<int>> ring(n);
   Vec3s normal(n, Vec3::Zero());  // area-weighted, at rest
   for (const Tri& t : triangles) {
-    for (int k = 0; k < 3; ++k)
-      if (auto it = hinge_of_edge.find(std::minmax(t[(k + 1) % 3], t[(k + 2) % 3])); it != hinge_of_edge.end())
-        ring[t[k]].push_back(it->second);
     const Vec3 an = (rest[t[1]] - rest[t[0]]).cross(rest[t[2]] - rest[t[0]]);
     for (int k = 0; k < 3; ++k) {
       neighbours[t[k]].push_back(t[(k + 1) % 3]), neighbours[t[k]].push_back(t[(k + 2) % 3]);

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "weft/model/stability.hpp"
-
 namespace weft::sim {
 namespace {
 
@@ -51,15 +49,10 @@ std::string air_summary(const scene::Air& air, int triangles) {
 // the bending's own bounds beside it (model/stability.hpp), and what may shorten it at run time.
 std::string step_limit_text(const scene::Scene& scene, const World& world) {
   const scene::Solver& solver = scene.solver;
-  const bool is_implicit = solver.integrator == scene::Integrator::kBackwardEuler;
-  const auto bound = [&](model::StabilityLimits l) {
-    return is_implicit ? model::backward_euler_timestep(l, solver.cfl, solver.strain_limit)
-                       : model::stable_timestep(l, solver.cfl, solver.strain_limit);
-  };
   model::StabilityLimits membrane = world.stability_limits(), bending = membrane;
   membrane.bending_frequency = 0.0;
   bending.membrane_frequency = 0.0;
-  const double by_membrane = bound(membrane), by_bending = bound(bending);
+  const double by_membrane = world.stable_dt_of(membrane), by_bending = world.stable_dt_of(bending);
   const auto seconds = [](double dt) {
     std::ostringstream s;
     s.precision(3);

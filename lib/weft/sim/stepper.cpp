@@ -45,7 +45,7 @@ Stepper::Cap Stepper::dt_cap() const {
   Cap cap{dt_max, StepLimit::kDtMax};
   for (const Cap& c : {Cap{world_.stable_dt(), StepLimit::kStability}, Cap{by_displacement, StepLimit::kDisplacement},
                        Cap{by_obstacle, StepLimit::kObstacleSpeed}, Cap{world_.air_dt_bound(), StepLimit::kAir}})
-    if (c.dt < cap.dt || !(c.dt == c.dt)) cap = c;  // NaN passes on, for the dt_min check
+    if (c.dt < cap.dt) cap = c;
   return cap;
 }
 

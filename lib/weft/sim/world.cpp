@@ -60,10 +60,7 @@ World::World(const scene::Scene& scene)
 
   // Stability of the explicit elastic part with implicit Kelvin-Voigt damping (model/stability.hpp).
   stability_limits_ = model::stability_limits(system_);
-  const model::StabilityLimits& limits = stability_limits_;
-  stable_dt_ = std::min(solver_.dt_max, solver_.integrator == scene::Integrator::kBackwardEuler
-                                            ? model::backward_euler_timestep(limits, solver_.cfl, solver_.strain_limit)
-                                            : model::stable_timestep(limits, solver_.cfl, solver_.strain_limit));
+  stable_dt_ = std::min(solver_.dt_max, stable_dt_of(stability_limits_));
   // A frame needing more than kMaxSubstepsPerFrame steps at the stable dt would hold a farm slot for days; below
   // dt_min the stepper fails at the first step instead (exit 1), so only the steps it would take count.
   const double substeps = 1.0 / scene.frames.fps / stable_dt_;
@@ -81,6 +78,12 @@ World::World(const scene::Scene& scene)
   forces_.elastic(state_.x, f_elastic_);
   prepare(0.0, 0.0);
   pins_.bind(obstacles_, state_.x);
+}
+
+double World::stable_dt_of(const model::StabilityLimits& limits) const {
+  return solver_.integrator == scene::Integrator::kBackwardEuler
+             ? model::backward_euler_timestep(limits, solver_.cfl, solver_.strain_limit)
+             : model::stable_timestep(limits, solver_.cfl, solver_.strain_limit);
 }
 
 StageState World::stage_state() const {

@@ -89,6 +89,8 @@ class World {
   double stable_dt() const { return stable_dt_; }
   /// The elastic frequencies and damping time behind stable_dt().
   const model::StabilityLimits& stability_limits() const { return stability_limits_; }
+  /// The stable dt (s, cfl included, no dt_max) of this world's integrator for `limits`.
+  double stable_dt_of(const model::StabilityLimits& limits) const;
   /// Largest dt (s, cfl included) at which the air's forces, taken explicitly from the current state with the wind
   /// anywhere in [t, t + dt_max], cannot overshoot: every solve's step h (dt / 2 for the default scheme, dt for
   /// backward Euler) has h d_i / m_i <= cfl (model::Aerodynamics::max_rate_per_mass). Infinite without air.
