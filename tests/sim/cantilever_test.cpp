@@ -142,7 +142,7 @@ TEST(Cantilever, FabricADroopsLikeTheElasticaAlongAndAcrossTheWarpWithBothIntegr
 }
 
 TEST(Cantilever, FabricADroopsLikeTheElasticaOnUnstructuredAndBiasStrips) {
-  for (const char* mesh : {"strip_unstructured_2p5mm.obj", "strip_bias_2p5mm.obj"}) {
+  for (const char* mesh : {"strip_unstructured_2p5mm.obj", "strip_bias_2p5mm.obj", "strip_bias_5mm.obj"}) {
     Strip s{"cotton_broadcloth"};
     s.mesh = mesh;
     EXPECT_NEAR(droop(s), elastica_droop(2.0), kTolerance) << mesh;

@@ -159,8 +159,12 @@ BendingCells build_bending_cells(const Vec3s& rest, const Tris& triangles, const
     // whose own hinges cannot see every part of S (a valence-4 vertex of a grid sees no twist) widens its fit to its
     // ring edges first, then, if that is not enough, alike. The ring adds one vertex per edge to the stencil where the
     // neighbours' hinges add the second ring, and a solve's rows grow with the stencil's square: on a 128 x 128 grid
-    // a frame took 3.4 times as long with the neighbours. A clamp vertex widens to its neighbours directly: its own
-    // hinges may miss the bend itself, and the ring's choice of it moved a 5 mm bias strip's droop by 0.9 deg.
+    // a frame took 3.4 times as long with the neighbours.
+    // A clamp vertex is an edge of the free cloth: its own hinges have a held wing that does not follow the bend, so
+    // their Steiner sum reads less than A tr H (half, on a grid's clamp line); its trace comes from the fit, which
+    // models the held wing, with its own hinges first (the neighbours' only where they are blind: the ring's choice
+    // moved a 5 mm bias strip's droop by 0.9 deg). Reading the Steiner sum, that strip drooped 43.23 deg, 1.74 past
+    // the elastica; with the fit, 42.78 deg, and the grid and unstructured strips also came closer (issue 27).
     const auto widened = [&](bool is_ring_only) {
       std::vector<int> fit = at[i];
       const auto add = [&](int h) {
@@ -182,22 +186,22 @@ BendingCells build_bending_cells(const Vec3s& rest, const Tris& triangles, const
       return fit;
     };
     if (!(area[i] > 0.0)) continue;
-    std::vector<int> fit = is_boundary[i] ? widened(false) : at[i];
+    const bool is_edge = is_boundary[i] || (is_pinned[i] && in_held_triangle[i]);
+    std::vector<int> fit = is_edge ? widened(false) : at[i];
     if (fit.empty()) continue;
-    const double fitted_area = is_boundary[i] ? area[i] : 0.0;
+    const double fitted_area = is_edge ? area[i] : 0.0;
     const Vec3 n_i = normal[i].normalized();
     std::vector<std::vector<double>> residual;
     const auto coefficients = [&](const std::vector<int>& list, bool* is_full_rank) {
       std::vector<char> is_own(list.size());
       for (size_t e = 0; e < list.size(); ++e) is_own[e] = std::binary_search(at[i].begin(), at[i].end(), list[e]);
       return cell_coefficients(rest, i, n_i, hinges, list, is_own, in_held_triangle, fitted_area,
-                               is_boundary[i] ? 1.0 : 1e-3, is_full_rank, is_boundary[i] ? &residual : nullptr);
+                               is_boundary[i] ? 1.0 : 1e-3, is_full_rank, is_edge ? &residual : nullptr);
     };
     bool is_full_rank = false;
     std::vector<Channels> coef = coefficients(fit, &is_full_rank);
     for (const bool is_ring_only : {true, false}) {
-      if (is_full_rank || is_boundary[i]) break;
-      if (is_ring_only && is_pinned[i]) continue;  // a clamp's ring lies along the held side: it sees too little
+      if (is_full_rank || is_edge) break;
       fit = widened(is_ring_only);
       coef = coefficients(fit, &is_full_rank);
     }
