@@ -32,10 +32,8 @@ const char* step_limit_name(StepLimit limit) {
 Stepper::Stepper(World& world) : world_(world), dt_(std::min(world.solver().dt_max, world.stable_dt())) {}
 
 Stepper::Cap Stepper::dt_cap() const {
-  double speed = 0.0;
-  for (const Vec3& v : world_.state().v) speed = std::max(speed, v.norm());
   const double dt_max = world_.solver().dt_max;
-  const double by_displacement = speed > 0.0 ? world_.max_step_displacement() / speed : dt_max;
+  const double by_displacement = world_.travel_dt_bound();
   // Obstacles obey the same bound near the cloth, so a fast body cannot pass through it within a step.
   const double t = world_.state().t;
   const double obstacle_speed = world_.obstacle_speed(t, t + dt_max);

@@ -143,6 +143,25 @@ Box3 World::reach(double duration) const {
   return box;
 }
 
+double World::travel_dt_bound() const {
+  double rate = 0.0;  // 1/s: the fastest deformation, relative speed of an edge's ends over its rest length
+  for (const model::Edge& e : system_.edges)
+    rate = std::max(rate, (state_.v[e.a] - state_.v[e.b]).norm() / e.rest_length);
+  double dt = rate > 0.0 ? std::min(solver_.dt_max, 0.5 / rate) : solver_.dt_max;
+  if (obstacles_.empty()) return dt;
+  // A vertex may close in on an obstacle freely up to its band, and within it by max_step_displacement a step.
+  // Distance fields are clamped outside their band, so phi is a lower bound there: the bound stays safe.
+  const double band = contact_.widest_band();
+  for (int i = 0; i < system_.vertex_count; ++i) {
+    const double speed = state_.v[i].norm();
+    if (!(speed * dt > max_step_displacement_)) continue;
+    double phi = std::numeric_limits<double>::infinity();
+    for (const auto& o : obstacles_) phi = std::min(phi, o->sample(state_.x[i], state_.t).phi);
+    dt = std::min(dt, std::max(max_step_displacement_, phi - band) / speed);
+  }
+  return dt;
+}
+
 double World::obstacle_speed(double t0, double t1) const {
   const Box3 box = reach(t1 - t0);
   double speed = 0.0;

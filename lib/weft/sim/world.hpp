@@ -95,8 +95,13 @@ class World {
   /// anywhere in [t, t + dt_max], cannot overshoot: every solve's step h (dt / 2 for the default scheme, dt for
   /// backward Euler) has h d_i / m_i <= cfl (model::Aerodynamics::max_rate_per_mass). Infinite without air.
   double air_dt_bound() const;
-  /// Bound on the distance a vertex may travel in one step, m; obstacle surfaces near the cloth too.
+  /// Bound on the distance a vertex near an obstacle may travel in one step, m; obstacle surfaces near the cloth too.
   double max_step_displacement() const { return max_step_displacement_; }
+  /// Largest dt (s, at most dt_max) the current velocities allow: no edge's ends move apart or around each other by
+  /// more than half its rest length, and no vertex that can reach an obstacle's contact band within the step travels
+  /// more than max_step_displacement() (which the distance fields' bands hold). A rigid motion far from obstacles,
+  /// such as a free fall, is not bounded, so the bound does not shrink with the edge length. Needs prepare().
+  double travel_dt_bound() const;
   /// Where the cloth can be during [t, t + duration] from the current state (m): its bounding box grown by the
   /// distance the fastest vertex covers in that time under gravity, twice the step displacement bound and the
   /// widest contact band. Obstacles prepare their fields for this region.
