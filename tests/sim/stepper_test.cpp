@@ -59,6 +59,38 @@ TEST(Stepper, AStepRejectedForStrainSaysSoByItsStage) {
   EXPECT_EQ(r.failed_stage, FailedStage::kStrainLimit) << stage_name(r.failed_stage) << ": " << r.detail;
 }
 
+// A 1 m sheet of 0.125 m edges (half edge 62.5 mm) at 1 m height, with or without a 0.2 m ball below it, moving at
+// `v` (m/s) everywhere, or spinning about y at `spin` (rad/s).
+double travel_bound(bool has_ball, const Vec3& v, double spin = 0.0) {
+  const std::string text = R"({"frames": {"end": 2, "fps": 24},
+    "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [1, 1], "resolution": [9, 9]}},
+                "transform": {"translate": [0, 1, 0]}, "material": {"preset": "cotton"}}])" +
+                           std::string(has_ball ? R"(, "obstacles": [{"name": "ball", "shape": {"sphere": {"radius":
+                           0.2}}, "transform": {"translate": [0, 0.5, 0]}}])"
+                                                : "") +
+                           "}";
+  World world(scene::load_scene_text(text, "travel.json", "."));
+  State s = world.state();
+  for (size_t i = 0; i < s.v.size(); ++i) s.v[i] = v + spin * Vec3::UnitY().cross(s.x[i] - Vec3(0, 1, 0));
+  world.restore(s, {}, world.stage_state());
+  world.prepare(0.0, world.solver().dt_max);
+  return world.travel_dt_bound();
+}
+
+TEST(Stepper, TravelIsBoundedByDeformationAndNearObstaclesOnly) {
+  const double dt_max = 1.0 / 240.0;  // the default solver.dt_max
+  // A rigid fall far from any obstacle: not bounded, however fast (half an edge at 20 m/s would be 3.1 ms).
+  EXPECT_DOUBLE_EQ(travel_bound(false, Vec3(0, -20, 0)), dt_max);
+  // 0.3 m above the ball's top (0.7 m), the band about 1 mm: at 20 m/s for at most 0.3 m it may fall freely; at
+  // 200 m/s it would reach the band within 1.5 ms, so the nearest vertex moves at most half an edge a step.
+  EXPECT_DOUBLE_EQ(travel_bound(true, Vec3(0, -20, 0)), dt_max);
+  EXPECT_NEAR(travel_bound(true, Vec3(0, -200, 0)), 0.3 / 200.0, 0.01 * 0.3 / 200.0);
+  // Spinning at 20 rad/s: an edge's ends move around each other at 20 rad/s times its length (both edges and
+  // diagonals): half its length a step is 25 ms, over dt_max. At 400 rad/s, 1.25 ms.
+  EXPECT_DOUBLE_EQ(travel_bound(false, Vec3::Zero(), 20.0), dt_max);
+  EXPECT_NEAR(travel_bound(false, Vec3::Zero(), 400.0), 0.5 / 400.0, 1e-12);
+}
+
 TEST(Stepper, FailedStagesHaveTheirNamesOfMessages) {
   EXPECT_STREQ(stage_name(FailedStage::kNone), "");
   EXPECT_STREQ(stage_name(FailedStage::kSelfCollision), "self collision");
