@@ -97,10 +97,15 @@ TEST(Cli, CheckPrintsThePlanAndWhatItLeavesOut) {
   const Result r = run_weft("check " + scene.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("36 vertices, 50 triangles"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("skip  self-collision"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("run   self-collision"), std::string::npos) << r.output;  // on unless the scene says not
   EXPECT_NE(r.output.find("skip  pins"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("run   obstacle contact"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("substeps per frame"), std::string::npos) << r.output;
+  std::string text = scene_text();
+  text.replace(text.find(R"("frames")"), 0, R"("solver": {"self_collision": false}, )");
+  const Result off = run_weft("check " + write(dir / "off.json", text).string());
+  ASSERT_EQ(off.exit_code, 0) << off.output;
+  EXPECT_NE(off.output.find("skip  self-collision"), std::string::npos) << off.output;
 }
 
 TEST(Cli, CheckNamesWhatLimitsTheStepAndRunCountsItPerFrame) {
@@ -195,7 +200,10 @@ TEST(Cli, ClothPulledBeyondTheStrainLimitFinishesWithExitFour) {
   // Two pins pulled apart to twice their distance: no dt keeps the edges within the strain limit, so after the
   // stepper's retries the frame goes on non-strictly; the shot finishes, run.json counts those steps, and the
   // quality check fails the run with exit 4.
+  // Without self-collision: yanked to 4.6 times its width, cloth through cloth, its collisions and strain limiting
+  // drive each other to 1e5 m/s within frame 2 (exit 1), which issue 29's untangling is to handle.
   std::string text = scene_text();
+  text.replace(text.find(R"("frames")"), 0, R"("solver": {"self_collision": false}, )");
   text.replace(text.find(R"("material")"), 0,
                R"("pins": [{"vertices": [0]}, {"vertices": [5], "motion": [{"time": 0, "translate": [0, 0, 0]},
                   {"time": 0.05, "translate": [1, 0, 0]}]}], )");

@@ -143,11 +143,12 @@ class ScopedMemoryLimit {
 
 TEST(SceneLimits, AGridThatWouldNotFitInMemoryIsRefusedAtItsResolution) {
   const ScopedMemoryLimit limit("1G");
-  // 2^24 vertices, the grid limit: about 188 GiB, refused before a byte of it is allocated.
+  // 2^24 vertices, the grid limit: about 204 GiB with self-collision (on by default), refused before a byte of it is
+  // allocated.
   EXPECT_EQ(error_of(scene_with(R"({"end": 3})", "{}", R"({"grid": {"size": [1, 1], "resolution": [4096, 4096]}})")),
-            "scenes/x.json:1:111: /cloths/0/mesh/grid/resolution: this scene needs about 188 GiB of memory (this "
-            "cloth, 16777216 vertices and 33538050 triangles: about 188 GiB), more than the 1 GiB of "
-            "WEFT_MAX_MEMORY");
+            "scenes/x.json:1:111: /cloths/0/mesh/grid/resolution: this scene needs about 204 GiB of memory (this "
+            "cloth, 16777216 vertices and 33538050 triangles with self-collision: about 204 GiB), more than the 1 GiB "
+            "of WEFT_MAX_MEMORY");
   // Self-collision costs more per vertex; the estimate says so.
   const std::string self = error_of(scene_with(R"({"end": 3})", R"({"self_collision": true})",
                                                R"({"grid": {"size": [1, 1], "resolution": [400, 400]}})"));

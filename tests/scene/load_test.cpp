@@ -199,7 +199,7 @@ TEST(LoadScene, MinimalSceneTakesEveryDefault) {
   const Solver d;
   EXPECT_EQ(s.solver.dt_max, d.dt_max);
   EXPECT_EQ(s.solver.dt_min, d.dt_min);
-  EXPECT_FALSE(s.solver.self_collision);
+  EXPECT_TRUE(s.solver.self_collision);  // a drape that folds needs it (issue 28)
   EXPECT_EQ(s.solver.max_step_displacement, d.max_step_displacement);
   EXPECT_EQ(s.solver.cg_max_iterations, d.cg_max_iterations);
   EXPECT_EQ(s.output.dir, "out/minimal");

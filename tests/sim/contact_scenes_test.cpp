@@ -90,10 +90,11 @@ FoldRun press_two_layers(bool is_forecasting) {
                                num(kFoldThickness) + "}";
   const std::string sheet = R"("mesh": {"grid": {"size": [0.2, 0.2], "resolution": [5, 5]}}, "material": )" + material;
   // A solve tolerance of 1e-12 keeps the rigidly falling sheets at round-off (as in FreeFall), in a vacuum: the
-  // impact step is known in closed form only for free fall.
+  // impact step is known in closed form only for free fall. Obstacle contact alone: self-collision would keep the
+  // layers a thickness apart in both methods.
   const scene::Scene s =
       scene_from(R"({
-    "frames": {"end": 2}, "air": false, "solver": {"cg_tolerance": 1e-12},
+    "frames": {"end": 2}, "air": false, "solver": {"cg_tolerance": 1e-12, "self_collision": false},
     "cloths": [{"name": "bottom", )" +
                  sheet + R"(, "transform": {"translate": [0, )" + num(y_bottom) + R"(, 0]}},
                {"name": "top", )" +

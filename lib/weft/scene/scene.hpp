@@ -58,7 +58,7 @@ struct Solver {
   double dt_max = 1.0 / 240.0;       ///< s, upper bound of the adaptive step
   double dt_min = 1e-7;              ///< s, below this the run fails (exit 1)
   double strain_limit = 0.1;         ///< max relative edge stretch or compression per step (Bridson 2002)
-  bool self_collision = false;       ///< cloth-cloth contact: repulsions, impact zones, end-of-frame audit
+  bool self_collision = true;        ///< cloth-cloth contact: repulsions, impact zones, end-of-frame audit
   double cfl = 0.9;                  ///< safety factor on the elastic stability estimate, in (0, 1]
   double max_step_displacement = 0;  ///< m per step; 0 means half the shortest rest edge of the scene
   double cg_tolerance = 1e-5;        ///< relative residual of the implicit damping solve
