@@ -11,15 +11,16 @@ scenes=("$@")
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-# Self-collision's cost: sphere_drape again with solver.self_collision on (issue 4's target: at most 1.5x off).
+# Self-collision's cost: sphere_drape again with solver.self_collision off (it is on by default; issue 28's target:
+# at most 1.3x off).
 if [ $# -eq 0 ]; then
-  python3 - scenes/sphere_drape.json "$out/sphere_drape+self.json" <<'PY'
+  python3 - scenes/sphere_drape.json "$out/sphere_drape-self.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
-s.setdefault("solver", {})["self_collision"] = True
+s.setdefault("solver", {})["self_collision"] = False
 json.dump(s, open(sys.argv[2], "w"))
 PY
-  scenes+=("$out/sphere_drape+self.json")
+  scenes+=("$out/sphere_drape-self.json")
 fi
 printf "%-28s %8s %7s %10s %10s %11s %14s %6s %10s %12s %10s\n" scene vertices frames wall_s ms/frame substeps/fr \
   ns/vert/substep exit max_strain sdf_ms/frame sdf_Mvox

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Self-collision's cost (issue 4's target: at most 1.5 times the run with it off): scenes/sphere_drape.json with
+# Self-collision's cost (issue 28's target: at most 1.3 times the run with it off): scenes/sphere_drape.json with
 # solver.self_collision off and on, in K interleaved pairs, so that a machine whose speed drifts (a shared VM)
 # slows both runs of a pair alike. Prints each pair's wall time per frame (run.json) and CPU time (user + system,
 # of the weft process), then the medians and their ratios, and the ratio of each frame's fastest wall time over the
@@ -24,9 +24,11 @@ import json, os, resource, statistics, subprocess, sys
 
 threads, pairs, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 scene = json.load(open("scenes/sphere_drape.json"))
-scene.setdefault("solver", {})["self_collision"] = True
-on_path = os.path.join(out, "sphere_drape+self.json")
-json.dump(scene, open(on_path, "w"))
+paths = {}
+for name, is_on in (("off", False), ("on", True)):  # said either way: the default is on
+    scene.setdefault("solver", {})["self_collision"] = is_on
+    paths[name] = os.path.join(out, "sphere_drape_%s.json" % name)
+    json.dump(scene, open(paths[name], "w"))
 
 def run(path, name):
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -45,7 +47,7 @@ print("%-8s %13s %13s %10s %10s %10s %10s" % ("pair", "off_ms/frame", "on_ms/fra
                                              "on_cpu_s", "cpu_ratio"))
 rows = []
 for k in range(pairs):
-    off, on = run("scenes/sphere_drape.json", "off"), run(on_path, "on")
+    off, on = run(paths["off"], "off"), run(paths["on"], "on")
     rows.append((off, on))
     print("%-8d %13.1f %13.1f %10.2f %10.2f %10.2f %10.2f" % (k + 1, off[0], on[0], on[0] / off[0], off[1], on[1],
                                                              on[1] / off[1]))
