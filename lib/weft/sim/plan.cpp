@@ -72,7 +72,8 @@ std::string step_limit_text(const scene::Scene& scene, const World& world) {
     s << "membrane stretch and shear";
   s << " (alone: membrane " << seconds(by_membrane) << ", bending " << seconds(by_bending) << ", solver.dt_max "
     << seconds(solver.dt_max) << "); at run time also each step's travel (half an edge of deformation; "
-    << world.max_step_displacement() * 1e3 << " mm near obstacles), obstacles' speed, the air, and halvings after rejected steps "
+    << world.max_step_displacement() * 1e3
+    << " mm near obstacles), obstacles' speed, the air, and halvings after rejected steps "
     << "(contact, strain limiting): run.json step_limits counts them per frame";
   return s.str();
 }
