@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "weft/core/error.hpp"
 #include "weft/scene/load.hpp"
 #include "weft/sim/world.hpp"
@@ -61,8 +63,9 @@ TEST(Stepper, AStepRejectedForStrainSaysSoByItsStage) {
 
 // A 1 m sheet of 0.125 m edges (half edge 62.5 mm) at 1 m height, with or without a 0.2 m ball below it, moving at
 // `v` (m/s) everywhere, or spinning about y at `spin` (rad/s).
-double travel_bound(bool has_ball, const Vec3& v, double spin = 0.0) {
-  const std::string text = R"({"frames": {"end": 2, "fps": 24},
+double travel_bound(bool has_ball, const Vec3& v, double spin = 0.0, bool self_collision = false) {
+  const std::string text = R"({"frames": {"end": 2, "fps": 24}, "solver": {"self_collision": )" +
+                           std::string(self_collision ? "true" : "false") + R"(},
     "cloths": [{"name": "sheet", "mesh": {"grid": {"size": [1, 1], "resolution": [9, 9]}},
                 "transform": {"translate": [0, 1, 0]}, "material": {"preset": "cotton"}}])" +
                            std::string(has_ball ? R"(, "obstacles": [{"name": "ball", "shape": {"sphere": {"radius":
@@ -89,6 +92,11 @@ TEST(Stepper, TravelIsBoundedByDeformationAndNearObstaclesOnly) {
   // diagonals): half its length a step is 25 ms, over dt_max. At 400 rad/s, 1.25 ms.
   EXPECT_DOUBLE_EQ(travel_bound(false, Vec3::Zero(), 20.0), dt_max);
   EXPECT_NEAR(travel_bound(false, Vec3::Zero(), 400.0), 0.5 / 400.0, 1e-12);
+  // With self-collision a vertex also moves at most half an edge relative to the cloth's mean motion: the corners
+  // (0.707 m out) at 20 rad/s, 4.4 ms, over dt_max; at 400 rad/s 0.22 ms. A rigid fall is still free.
+  EXPECT_DOUBLE_EQ(travel_bound(false, Vec3(0, -20, 0), 0.0, true), dt_max);
+  EXPECT_DOUBLE_EQ(travel_bound(false, Vec3::Zero(), 20.0, true), dt_max);
+  EXPECT_NEAR(travel_bound(false, Vec3::Zero(), 400.0, true), 0.0625 / (400.0 * std::sqrt(0.5)), 1e-9);
 }
 
 TEST(Stepper, FailedStagesHaveTheirNamesOfMessages) {

@@ -148,6 +148,18 @@ double World::travel_dt_bound() const {
   for (const model::Edge& e : system_.edges)
     rate = std::max(rate, (state_.v[e.a] - state_.v[e.b]).norm() / e.rest_length);
   double dt = rate > 0.0 ? std::min(solver_.dt_max, 0.5 / rate) : solver_.dt_max;
+  // Cloth-cloth contact: two parts close in on each other at up to twice the fastest speed relative to the cloth's
+  // mean motion, and the pair cache's rooms and the repulsions are sized for steps within max_step_displacement, so
+  // that relative travel is held to it too. A rigid fall is still free; a whipped curtain is not (sphere_hit reached
+  // 39 m/s and ended frame 9 past the strain limit without this, 22.5 m/s and within it with it).
+  if (self_contact_ && !state_.v.empty()) {
+    Vec3 mean = Vec3::Zero();
+    for (const Vec3& v : state_.v) mean += v;
+    mean /= double(state_.v.size());
+    double fastest = 0.0;
+    for (const Vec3& v : state_.v) fastest = std::max(fastest, (v - mean).norm());
+    if (fastest > 0.0) dt = std::min(dt, max_step_displacement_ / fastest);
+  }
   if (obstacles_.empty()) return dt;
   // A vertex may close in on an obstacle freely up to its band, and within it by max_step_displacement a step.
   // Distance fields are clamped outside their band, so phi is a lower bound there: the bound stays safe.

@@ -99,8 +99,9 @@ class World {
   double max_step_displacement() const { return max_step_displacement_; }
   /// Largest dt (s, at most dt_max) the current velocities allow: no edge's ends move apart or around each other by
   /// more than half its rest length, and no vertex that can reach an obstacle's contact band within the step travels
-  /// more than max_step_displacement() (which the distance fields' bands hold). A rigid motion far from obstacles,
-  /// such as a free fall, is not bounded, so the bound does not shrink with the edge length. Needs prepare().
+  /// more than max_step_displacement() (which the distance fields' bands hold); with self-collision, no vertex moves
+  /// more than that relative to the cloth's mean motion. A rigid motion far from obstacles, such as a free fall, is
+  /// not bounded, so the bound does not shrink with the edge length. Needs prepare().
   double travel_dt_bound() const;
   /// Where the cloth can be during [t, t + duration] from the current state (m): its bounding box grown by the
   /// distance the fastest vertex covers in that time under gravity, twice the step displacement bound and the
