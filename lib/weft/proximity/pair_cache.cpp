@@ -9,6 +9,7 @@
 
 #include "weft/core/closest_point.hpp"
 #include "weft/core/error.hpp"
+#include "weft/core/mean.hpp"
 
 namespace weft::proximity {
 namespace {
@@ -20,12 +21,6 @@ constexpr double kRoomSlack = 1e-7;  // m
 // How far a new room's centre leads the vertex along its motion, in margins: cloth moves smoothly, so a vertex stays
 // longer in a room ahead of it. Below 1, the room still holds the step's whole path with the pad.
 constexpr double kLead = 0.8;
-
-Vec3 mean(const Vec3s& x) {
-  Vec3 sum = Vec3::Zero();
-  for (const Vec3& p : x) sum += p;  // in index order: the same at any thread count
-  return x.empty() ? sum : Vec3(sum / double(x.size()));
-}
 
 // Whether a pair's four vertices include a flagged one. Scanning the list with this costs about what lists of
 // entries per vertex would, and those cost as much again to keep up at every search.

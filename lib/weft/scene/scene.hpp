@@ -60,7 +60,7 @@ struct Solver {
   double strain_limit = 0.1;         ///< max relative edge stretch or compression per step (Bridson 2002)
   bool self_collision = true;        ///< cloth-cloth contact: repulsions, impact zones, end-of-frame audit
   double cfl = 0.9;                  ///< safety factor on the elastic stability estimate, in (0, 1]
-  double max_step_displacement = 0;  ///< m per step; 0 means half the shortest rest edge of the scene
+  double max_step_displacement = 0;  ///< m per step near obstacles; 0 means half the shortest rest edge
   double cg_tolerance = 1e-5;        ///< relative residual of the implicit damping solve
   int cg_max_iterations = 200;
   int strain_iterations = 100;  ///< Gauss-Seidel sweeps of strain limiting per step

@@ -33,7 +33,7 @@ Stepper::Stepper(World& world) : world_(world), dt_(std::min(world.solver().dt_m
 
 Stepper::Cap Stepper::dt_cap() const {
   const double dt_max = world_.solver().dt_max;
-  const double by_displacement = world_.travel_dt_bound();
+  const double by_travel = world_.travel_dt_bound();
   // Obstacles obey the same bound near the cloth, so a fast body cannot pass through it within a step.
   const double t = world_.state().t;
   const double obstacle_speed = world_.obstacle_speed(t, t + dt_max);
@@ -41,7 +41,7 @@ Stepper::Cap Stepper::dt_cap() const {
   // The air's drag is explicit: no solve may take more than its rate allows (World::air_dt_bound).
   // The first of equal bounds names the limit: dt_max, then the stable dt, the vertices, obstacles and the air.
   Cap cap{dt_max, StepLimit::kDtMax};
-  for (const Cap& c : {Cap{world_.stable_dt(), StepLimit::kStability}, Cap{by_displacement, StepLimit::kDisplacement},
+  for (const Cap& c : {Cap{world_.stable_dt(), StepLimit::kStability}, Cap{by_travel, StepLimit::kDisplacement},
                        Cap{by_obstacle, StepLimit::kObstacleSpeed}, Cap{world_.air_dt_bound(), StepLimit::kAir}})
     if (c.dt < cap.dt) cap = c;
   return cap;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "weft/core/error.hpp"
+#include "weft/core/mean.hpp"
 #include "weft/integrate/damped_solve.hpp"
 #include "weft/model/stability.hpp"
 #include "weft/obstacle/build.hpp"
@@ -152,12 +153,10 @@ double World::travel_dt_bound() const {
   // mean motion, and the pair cache's rooms and the repulsions are sized for steps within max_step_displacement, so
   // that relative travel is held to it too. A rigid fall is still free; a whipped curtain is not (sphere_hit reached
   // 39 m/s and ended frame 9 past the strain limit without this, 22.5 m/s and within it with it).
-  if (self_contact_ && !state_.v.empty()) {
-    Vec3 mean = Vec3::Zero();
-    for (const Vec3& v : state_.v) mean += v;
-    mean /= double(state_.v.size());
+  if (self_contact_) {
+    const Vec3 mean_v = mean(state_.v);
     double fastest = 0.0;
-    for (const Vec3& v : state_.v) fastest = std::max(fastest, (v - mean).norm());
+    for (const Vec3& v : state_.v) fastest = std::max(fastest, (v - mean_v).norm());
     if (fastest > 0.0) dt = std::min(dt, max_step_displacement_ / fastest);
   }
   if (obstacles_.empty()) return dt;
